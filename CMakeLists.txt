@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.21)
+project(crosswind VERSION 0.1.0 DESCRIPTION "Coupled LES and vehicle dynamics of a truck in crosswind gusts"
+        LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(CROSSWIND_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(CROSSWIND_BUILD_EXAMPLES "Build the example drivers" ${PROJECT_IS_TOP_LEVEL})
+option(CROSSWIND_BUILD_BENCHMARKS "Build the Google Benchmark executables" ${PROJECT_IS_TOP_LEVEL})
+
+# Dependencies. A Kokkos named by the user (Kokkos_ROOT, CMAKE_PREFIX_PATH) wins; otherwise
+# the one scripts/setup.sh built into .deps/kokkos; otherwise a system Kokkos.
+find_package(Kokkos REQUIRED HINTS "${PROJECT_SOURCE_DIR}/.deps/kokkos")
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+include(cmake/crosswindKokkosFixup.cmake)
+
+configure_file(cmake/config.hpp.in "${PROJECT_BINARY_DIR}/include/crosswind/config.hpp" @ONLY)
+
+add_library(crosswind INTERFACE)
+add_library(crosswind::crosswind ALIAS crosswind)
+target_include_directories(crosswind INTERFACE
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_compile_features(crosswind INTERFACE cxx_std_17)
+target_link_libraries(crosswind INTERFACE Kokkos::kokkos Eigen3::Eigen fmt::fmt tomlplusplus::tomlplusplus)
+crosswind_fix_kokkos_includes(crosswind)
+
+# Install and export: find_package(crosswind) works from this build tree and from a prefix.
+install(TARGETS crosswind EXPORT crosswindTargets)
+install(DIRECTORY include/crosswind "${PROJECT_BINARY_DIR}/include/crosswind"
+        DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+install(DIRECTORY data/ DESTINATION "${CMAKE_INSTALL_DATADIR}/crosswind")
+set(crosswind_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/crosswind")
+install(EXPORT crosswindTargets NAMESPACE crosswind:: DESTINATION "${crosswind_cmake_dir}")
+export(EXPORT crosswindTargets NAMESPACE crosswind:: FILE "${PROJECT_BINARY_DIR}/crosswindTargets.cmake")
+configure_package_config_file(cmake/crosswindConfig.cmake.in "${PROJECT_BINARY_DIR}/crosswindConfig.cmake"
+  INSTALL_DESTINATION "${crosswind_cmake_dir}")
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/crosswindConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES "${PROJECT_BINARY_DIR}/crosswindConfig.cmake" "${PROJECT_BINARY_DIR}/crosswindConfigVersion.cmake"
+              cmake/crosswindKokkosFixup.cmake
+        DESTINATION "${crosswind_cmake_dir}")
+configure_file(cmake/crosswindKokkosFixup.cmake "${PROJECT_BINARY_DIR}/crosswindKokkosFixup.cmake" COPYONLY)
+
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+  # Warnings for our own targets only; never a global flag change.
+  add_library(crosswind_warnings INTERFACE)
+  target_compile_options(crosswind_warnings INTERFACE -Wall -Wextra -Wpedantic)
+endif()
+
+if(CROSSWIND_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(CROSSWIND_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CROSSWIND_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

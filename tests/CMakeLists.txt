@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(crosswind_test_main STATIC support/test_main.cpp)
+target_link_libraries(crosswind_test_main PUBLIC crosswind::crosswind GTest::gtest crosswind_warnings)
+target_compile_definitions(crosswind_test_main PUBLIC
+  CROSSWIND_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  CROSSWIND_TEST_SHARED_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+
+# crosswind_add_test(NAME SOURCES a.cpp b.cpp LABELS unit verification)
+# One executable per call; each GoogleTest case becomes a CTest test with the labels.
+function(crosswind_add_test name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LABELS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE crosswind_test_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${arg_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(vehicle)
+add_subdirectory(aero)
+add_subdirectory(packaging)
