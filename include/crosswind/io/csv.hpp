@@ -1,0 +1,118 @@
+#pragma once
+/// \file csv.hpp
+/// \brief Numeric CSV tables with a header line: reading with errors that name the file,
+/// line and column, and a small streaming writer.
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include <crosswind/core/error.hpp>
+
+namespace crosswind::io {
+
+/// A numeric table read from CSV: named columns of equal length.
+class CsvTable {
+public:
+  const std::string& path() const { return path_; }
+  const std::vector<std::string>& names() const { return names_; }
+  std::size_t rows() const { return columns_.empty() ? 0 : columns_.front().size(); }
+  bool has(const std::string& name) const { return index_of(name) >= 0; }
+
+  /// The column called `name`; throws crosswind::Error naming the file and the column.
+  const std::vector<double>& column(const std::string& name) const {
+    const int i = index_of(name);
+    CROSSWIND_REQUIRE(i >= 0, "{}: no column '{}' (columns: {})", path_, name, fmt::join(names_, ","));
+    return columns_[static_cast<std::size_t>(i)];
+  }
+
+  /// Reads a CSV file: a header of column names, then rows of finite numbers. Blank lines
+  /// and lines starting with '#' are skipped.
+  static CsvTable read(const std::string& path) {
+    std::ifstream in(path);
+    CROSSWIND_REQUIRE(in.good(), "cannot open CSV file '{}'", path);
+    CsvTable t;
+    t.path_ = path;
+    std::string line;
+    int line_no = 0;
+    while (std::getline(in, line)) {
+      ++line_no;
+      const auto fields = split(line);
+      if (fields.empty() || fields.front().rfind('#', 0) == 0) continue;
+      if (t.names_.empty()) {
+        t.names_ = fields;
+        t.columns_.assign(fields.size(), {});
+        continue;
+      }
+      CROSSWIND_REQUIRE(fields.size() == t.names_.size(), "{}:{}: {} fields, the header has {}", path, line_no,
+                        fields.size(), t.names_.size());
+      for (std::size_t c = 0; c < fields.size(); ++c) {
+        char* end = nullptr;
+        const double v = std::strtod(fields[c].c_str(), &end);
+        CROSSWIND_REQUIRE(end != fields[c].c_str() && *end == '\0' && std::isfinite(v),
+                          "{}:{}: column '{}' holds '{}', not a finite number", path, line_no, t.names_[c], fields[c]);
+        t.columns_[c].push_back(v);
+      }
+    }
+    CROSSWIND_REQUIRE(!t.names_.empty(), "CSV file '{}' is empty (no header line)", path);
+    CROSSWIND_REQUIRE(t.rows() > 0, "CSV file '{}' has a header but no data rows", path);
+    return t;
+  }
+
+private:
+  int index_of(const std::string& name) const {
+    for (std::size_t i = 0; i < names_.size(); ++i)
+      if (names_[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+  static std::vector<std::string> split(const std::string& line) {
+    std::vector<std::string> out;
+    std::string field;
+    std::istringstream ss(line);
+    while (std::getline(ss, field, ',')) {
+      const auto b = field.find_first_not_of(" \t\r");
+      const auto e = field.find_last_not_of(" \t\r");
+      out.push_back(b == std::string::npos ? std::string{} : field.substr(b, e - b + 1));
+    }
+    if (out.size() == 1 && out.front().empty()) out.clear();
+    return out;
+  }
+
+  std::string path_;
+  std::vector<std::string> names_;
+  std::vector<std::vector<double>> columns_;
+};
+
+/// Writes rows of numbers under a header; flushes each row so a run that fails keeps its
+/// output so far.
+class CsvWriter {
+public:
+  CsvWriter(const std::string& path, const std::vector<std::string>& names) : path_(path), width_(names.size()) {
+    file_ = std::fopen(path.c_str(), "w");
+    CROSSWIND_REQUIRE(file_ != nullptr, "cannot create CSV file '{}'", path);
+    fmt::print(file_, "{}\n", fmt::join(names, ","));
+  }
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+  ~CsvWriter() {
+    if (file_) std::fclose(file_);
+  }
+
+  void row(const std::vector<double>& values) {
+    CROSSWIND_REQUIRE(values.size() == width_, "{}: row of {} values, header has {}", path_, values.size(), width_);
+    fmt::print(file_, "{:.10g}\n", fmt::join(values, ","));
+    std::fflush(file_);
+  }
+
+private:
+  std::string path_;
+  std::size_t width_;
+  std::FILE* file_ = nullptr;
+};
+
+} // namespace crosswind::io
