@@ -1,0 +1,16 @@
+find_package(benchmark REQUIRED)
+
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                OUTPUT_VARIABLE crosswind_git_hash OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT crosswind_git_hash)
+  set(crosswind_git_hash "unknown")
+endif()
+
+add_executable(bench_vehicle bench_vehicle.cpp)
+target_link_libraries(bench_vehicle PRIVATE crosswind::crosswind benchmark::benchmark crosswind_warnings)
+target_compile_definitions(bench_vehicle PRIVATE CROSSWIND_GIT_HASH="${crosswind_git_hash}"
+                                                 CROSSWIND_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# Keeps the benchmarks compiling and running; measures nothing worth reading.
+add_test(NAME smoke.bench_vehicle COMMAND bench_vehicle --benchmark_min_time=0.01)
+set_tests_properties(smoke.bench_vehicle PROPERTIES LABELS smoke TIMEOUT 120)

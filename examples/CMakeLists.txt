@@ -1,1 +1,2 @@
 add_subdirectory(truck_gust)
+add_subdirectory(tire_table)

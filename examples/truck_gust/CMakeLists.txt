@@ -1,0 +1,15 @@
+add_executable(truck_gust main.cpp)
+target_link_libraries(truck_gust PRIVATE crosswind::crosswind crosswind_warnings)
+target_compile_definitions(truck_gust PRIVATE CROSSWIND_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+add_test(NAME smoke.truck_gust
+         COMMAND truck_gust --preset smoke --out "${CMAKE_CURRENT_BINARY_DIR}/smoke-out")
+set_tests_properties(smoke.truck_gust PROPERTIES LABELS smoke TIMEOUT 120)
+add_test(NAME smoke.truck_gust_rejects_unknown_key
+         COMMAND truck_gust --preset smoke --set vehicle.mas=1 --out "${CMAKE_CURRENT_BINARY_DIR}/smoke-bad")
+set_tests_properties(smoke.truck_gust_rejects_unknown_key PROPERTIES LABELS smoke
+                     PASS_REGULAR_EXPRESSION "unknown case key 'vehicle.mas'")
+add_test(NAME smoke.truck_gust_les_variant_needs_les
+         COMMAND truck_gust --preset smoke --variants coupled --out "${CMAKE_CURRENT_BINARY_DIR}/smoke-les")
+set_tests_properties(smoke.truck_gust_les_variant_needs_les PROPERTIES LABELS smoke
+                     PASS_REGULAR_EXPRESSION "variant 'coupled' needs the LES")

@@ -1,0 +1,216 @@
+// truck_gust: the paper's truck driving through a crosswind band, with the aerodynamics
+// of each variant. Usage:
+//   truck_gust [CASE.toml] [--variants LIST] [--set key=value]... [--preset NAME] [--out DIR]
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Kokkos_Core.hpp>
+#include <fmt/format.h>
+
+#include <crosswind/aero.hpp>
+#include <crosswind/coupling/run.hpp>
+#include <crosswind/coupling/summary.hpp>
+#include <crosswind/coupling/truck_gust_case.hpp>
+#include <crosswind/core/log.hpp>
+#include <crosswind/io/csv.hpp>
+#include <crosswind/vehicle/driver/none.hpp>
+#include <crosswind/vehicle/driver/yoshimoto.hpp>
+#include <crosswind/vehicle/planar_vehicle.hpp>
+#include <crosswind/vehicle/steering/paper_steering.hpp>
+#include <crosswind/vehicle/tire.hpp>
+
+namespace cw = crosswind;
+using cw::coupling::RunSummary;
+using cw::coupling::TruckGustCase;
+
+namespace {
+
+const char* usage =
+    "usage: truck_gust [CASE.toml] [--variants LIST] [--set key=value]... [--preset NAME] [--out DIR]\n"
+    "  variants: quasi-steady, quasi-steady-fixed, strip, replay (coupled, one-way: with the LES)\n"
+    "  presets:  default, smoke (6 s, for tests), paper\n";
+
+// Presets change the run, never the physics; the LES grids join them with the flow solver.
+std::string preset_toml(const std::string& name) {
+  if (name == "default" || name == "paper") return "";
+  if (name == "smoke") return "[run]\nduration = 6.0\noutput_interval = 0.02\n";
+  throw cw::Error(fmt::format("--preset: unknown preset '{}' (default, smoke, paper)", name));
+}
+
+struct Options {
+  std::string case_file;
+  std::vector<std::string> variants{"quasi-steady", "quasi-steady-fixed", "strip"};
+  std::vector<std::string> sets;
+  std::string preset = "default";
+  std::string out = "out/truck_gust";
+};
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const auto comma = s.find(',', start);
+    const std::string item = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!item.empty()) out.push_back(item);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      CROSSWIND_REQUIRE(i + 1 < argc, "option {} needs a value\n{}", a, usage);
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      fmt::print("{}", usage);
+      std::exit(0);
+    } else if (a == "--variants") {
+      o.variants = split_list(value());
+    } else if (a == "--set") {
+      o.sets.push_back(value());
+    } else if (a == "--preset") {
+      o.preset = value();
+    } else if (a == "--out") {
+      o.out = value();
+    } else if (!a.empty() && a[0] == '-') {
+      throw cw::Error(fmt::format("unknown option '{}'\n{}", a, usage));
+    } else {
+      CROSSWIND_REQUIRE(o.case_file.empty(), "more than one case file given ('{}' and '{}')", o.case_file, a);
+      o.case_file = a;
+    }
+  }
+  CROSSWIND_REQUIRE(!o.variants.empty(), "--variants: the list is empty");
+  for (const auto& v : o.variants) {
+    CROSSWIND_REQUIRE(v != "coupled" && v != "one-way",
+                      "variant '{}' needs the LES flow solver, which this build does not have yet "
+                      "(available: quasi-steady, quasi-steady-fixed, strip, replay)", v);
+    CROSSWIND_REQUIRE(v == "quasi-steady" || v == "quasi-steady-fixed" || v == "strip" || v == "replay",
+                      "unknown variant '{}' (quasi-steady, quasi-steady-fixed, strip, replay)", v);
+  }
+  return o;
+}
+
+// --- one variant ---------------------------------------------------------------------
+
+template <class Tire, class Driver, class Aero>
+RunSummary run_variant(const TruckGustCase& k, const std::array<Tire, 3>& tires, const Driver& driver, const Aero& aero,
+                       const std::string& csv_path) {
+  using Vehicle = cw::vehicle::PlanarVehicle<Tire, Driver, cw::vehicle::steering::PaperSteering>;
+  Vehicle truck(k.vehicle, tires, driver, cw::vehicle::steering::PaperSteering(k.steering), k.initial);
+  cw::io::CsvWriter csv(csv_path, {"t", "X", "Y", "psi", "U", "V", "r", "A", "delta", "Fw", "Mw", "beta", "Vcw", "VR",
+                                   "Fd", "ay", "Fz11", "Fz12", "Fz21", "Fz22", "Fz31", "Fz32"});
+  RunSummary summary;
+  cw::coupling::Run<Vehicle, Aero> run(std::move(truck), aero, k.run);
+  run.execute([&](double t, const Vehicle& v, const Aero& a) {
+    const auto& s = v.state();
+    const cw::vehicle::VehicleEvaluation e = v.evaluate(s, t, a);
+    const double Fd = v.driver().steering_force();
+    csv.row({t, s.X, s.Y, s.psi, s.U, s.V, s.r, s.A, e.delta, e.aero.Fw, e.aero.Mw, e.aero.beta, e.aero.Vcw, e.aero.VR,
+             Fd, e.ay, e.Fz[0], e.Fz[1], e.Fz[2], e.Fz[3], e.Fz[4], e.Fz[5]});
+    summary.add(t, s.Y, s.psi, e.aero.Fw, e.aero.Mw);
+    if (summary.driver_start < 0.0 && Fd != 0.0) summary.driver_start = t;
+  });
+  if constexpr (std::is_same_v<Driver, cw::vehicle::driver::Yoshimoto>) {
+    if (run.vehicle().driver().active()) summary.driver_start = run.vehicle().driver().activation_time();
+  }
+  return summary;
+}
+
+template <class Next>
+void with_tires(const TruckGustCase& k, Next&& next) {
+  namespace tire = cw::vehicle::tire;
+  if (k.tire_model == "linear") {
+    const tire::Linear t(k.linear);
+    next(std::array<tire::Linear, 3>{t, t, t});
+  } else if (k.tire_model == "magic_formula") {
+    const tire::MagicFormula t(k.pac2002_file.empty() ? tire::pac2002_truck_315_80R22_5()
+                                                      : tire::load_pac2002(k.pac2002_file));
+    next(std::array<tire::MagicFormula, 3>{t, t, t});
+  } else {
+    const std::string path =
+        k.table_file.empty() ? std::string(CROSSWIND_DATA_DIR) + "/tires/truck_tire_315_80R22.5_table.csv" : k.table_file;
+    const tire::Table t = tire::Table::from_csv(path);
+    next(std::array<tire::Table, 3>{t, t, t});
+  }
+}
+
+template <class Next>
+void with_driver(const TruckGustCase& k, Next&& next) {
+  if (k.driver_model == "none")
+    next(cw::vehicle::driver::None{});
+  else
+    next(cw::vehicle::driver::Yoshimoto(k.driver));
+}
+
+template <class Next>
+void with_aero(const TruckGustCase& k, const std::string& variant, Next&& next) {
+  const cw::wind::CrosswindBand band(k.gust);
+  if (variant == "quasi-steady")
+    next(cw::aero::QuasiSteady(k.aero, band));
+  else if (variant == "quasi-steady-fixed")
+    next(cw::aero::QuasiSteadyFixedAttitude(k.aero, band, k.initial.X, k.initial.U));
+  else if (variant == "strip")
+    next(cw::aero::StripTheory(k.aero, band, k.strip));
+  else {
+    CROSSWIND_REQUIRE(!k.replay_file.empty(), "variant 'replay' needs aero.replay_file (a CSV with t,Fw,Mw)");
+    next(cw::aero::Replay(k.replay_file));
+  }
+}
+
+std::string fmt_extreme(const cw::coupling::Extreme& e, const char* unit, double scale = 1.0) {
+  return fmt::format("{:.4g} {} at {:.2f} s", e.value * scale, unit, e.t);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  Kokkos::ScopeGuard kokkos(argc, argv);
+  try {
+    const Options o = parse(argc, argv);
+    cw::io::CaseConfig config(cw::coupling::default_truck_gust_toml());
+    const std::string preset = preset_toml(o.preset);
+    if (!preset.empty()) config.merge_text(preset, "preset " + o.preset);
+    if (!o.case_file.empty()) config.merge_file(o.case_file);
+    for (const auto& s : o.sets) config.set(s);
+    const TruckGustCase k = cw::coupling::read_truck_gust_case(config);
+
+    std::filesystem::create_directories(o.out);
+    std::ofstream(o.out + "/case.toml") << config.dump();
+
+    std::string md = "# truck_gust summary\n\n";
+    md += fmt::format("Case: {}; tire model `{}`, driver `{}`. Angles in degrees.\n\n",
+                      fmt::join(config.sources(), " + "), k.tire_model, k.driver_model);
+    md += "| variant | max abs Y [m] | max psi [deg] | min psi [deg] | peak Fw [N] | peak Mw [N m] | trough Mw [N m] | driver starts [s] |\n";
+    md += "|---|---|---|---|---|---|---|---|\n";
+    const double deg = 180.0 / cw::math::pi;
+    for (const auto& variant : o.variants) {
+      const std::string csv = o.out + "/" + variant + ".csv";
+      RunSummary s;
+      with_tires(k, [&](const auto& tires) {
+        with_driver(k, [&](const auto& driver) {
+          with_aero(k, variant, [&](const auto& aero) { s = run_variant(k, tires, driver, aero, csv); });
+        });
+      });
+      cw::log::info("{}: wrote {}", variant, csv);
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", variant, fmt_extreme(s.max_abs_Y, ""),
+                        fmt_extreme(s.max_psi, "", deg), fmt_extreme(s.min_psi, "", deg), fmt_extreme(s.peak_Fw, ""),
+                        fmt_extreme(s.peak_Mw, ""), fmt_extreme(s.trough_Mw, ""),
+                        s.driver_start < 0.0 ? std::string("never") : fmt::format("{:.2f}", s.driver_start));
+    }
+    std::ofstream(o.out + "/summary.md") << md;
+    fmt::print("\n{}\n", md);
+    cw::log::info("outputs in {}/ (plot them: python3 scripts/plot_truck_gust.py {})", o.out, o.out);
+    return 0;
+  } catch (const std::exception& e) {
+    cw::log::error("{}", e.what());
+    return 1;
+  }
+}

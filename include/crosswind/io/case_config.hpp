@@ -1,0 +1,199 @@
+#pragma once
+/// \file case_config.hpp
+/// \brief Case files: TOML layered over an embedded default that is also the schema.
+///
+/// A case starts from a default TOML text that names every key with its default value.
+/// Layers (a preset, the user's file, `--set key=value` overrides) may only change keys
+/// the default has, with a value of the same kind, so a misspelt key or a string where a
+/// number belongs ends the run with a message naming the key and where it came from.
+
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include <crosswind/core/error.hpp>
+
+namespace crosswind::io {
+
+class CaseConfig {
+public:
+  /// \param default_toml the embedded default (every key of the schema)
+  /// \param origin       a name for it in messages
+  explicit CaseConfig(std::string_view default_toml, std::string origin = "embedded default") {
+    table_ = parse_text(default_toml, origin);
+    sources_.push_back(std::move(origin));
+  }
+
+  /// Lays a TOML file over the current values. Relative paths in it stay as written; use
+  /// `base_dir()` to resolve them against the file's folder.
+  void merge_file(const std::string& path) {
+    toml::table layer;
+    try {
+      layer = toml::parse_file(path);
+    } catch (const toml::parse_error& e) {
+      const auto& where = e.source().begin;
+      throw Error(fmt::format("{}:{}:{}: {}", path, where.line, where.column, e.description()));
+    }
+    merge(table_, layer, "", path);
+    sources_.push_back(path);
+    const auto slash = path.find_last_of('/');
+    base_dir_ = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+  }
+
+  /// Lays a TOML text (a preset) over the current values.
+  void merge_text(std::string_view text, const std::string& origin) {
+    toml::table layer = parse_text(text, origin);
+    merge(table_, layer, "", origin);
+    sources_.push_back(origin);
+  }
+
+  /// Applies one `key=value` override (value in TOML syntax; a bare word is a string).
+  void set(const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    CROSSWIND_REQUIRE(eq != std::string::npos && eq > 0, "--set expects key=value, got '{}'", assignment);
+    const std::string key = trim(assignment.substr(0, eq));
+    const std::string value = trim(assignment.substr(eq + 1));
+    toml::table parsed;
+    try {
+      parsed = toml::parse("v = " + value);
+    } catch (const toml::parse_error&) {
+      parsed = toml::table{};
+      parsed.insert("v", value);
+    }
+    // Build a one-key layer shaped like the schema, then merge it as any other layer.
+    toml::table layer;
+    toml::table* cursor = &layer;
+    std::size_t start = 0;
+    for (;;) {
+      const auto dot = key.find('.', start);
+      const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      CROSSWIND_REQUIRE(!part.empty(), "--set: malformed key '{}'", key);
+      if (dot == std::string::npos) {
+        cursor->insert(part, *parsed.get("v"));
+        break;
+      }
+      cursor = cursor->insert(part, toml::table{}).first->second.as_table();
+      start = dot + 1;
+    }
+    merge(table_, layer, "", "--set " + assignment);
+  }
+
+  double number(const std::string& key) const {
+    const toml::node& n = node(key);
+    if (auto v = n.value<double>(); v && n.is_number()) return *v;
+    throw Error(fmt::format("case key '{}' must be a number, it is {}", key, kind(n)));
+  }
+  long integer(const std::string& key) const {
+    const toml::node& n = node(key);
+    if (n.is_integer()) return static_cast<long>(*n.value<int64_t>());
+    throw Error(fmt::format("case key '{}' must be an integer, it is {}", key, kind(n)));
+  }
+  bool boolean(const std::string& key) const {
+    const toml::node& n = node(key);
+    if (n.is_boolean()) return *n.value<bool>();
+    throw Error(fmt::format("case key '{}' must be true or false, it is {}", key, kind(n)));
+  }
+  std::string string(const std::string& key) const {
+    const toml::node& n = node(key);
+    if (n.is_string()) return *n.value<std::string>();
+    throw Error(fmt::format("case key '{}' must be a string, it is {}", key, kind(n)));
+  }
+  std::vector<double> numbers(const std::string& key) const {
+    const toml::node& n = node(key);
+    const toml::array* a = n.as_array();
+    CROSSWIND_REQUIRE(a != nullptr, "case key '{}' must be an array of numbers, it is {}", key, kind(n));
+    std::vector<double> out;
+    for (const auto& e : *a) {
+      CROSSWIND_REQUIRE(e.is_number(), "case key '{}' must hold numbers only", key);
+      out.push_back(*e.value<double>());
+    }
+    return out;
+  }
+
+  /// A string key naming a file, resolved against the folder of the last merged file
+  /// when relative (empty stays empty).
+  std::string path(const std::string& key) const {
+    const std::string p = string(key);
+    if (p.empty() || p.front() == '/') return p;
+    return base_dir_ + "/" + p;
+  }
+
+  /// The whole configuration as TOML (written next to the outputs for reproducibility).
+  std::string dump() const {
+    std::ostringstream out;
+    out << table_;
+    return out.str();
+  }
+  const std::vector<std::string>& sources() const { return sources_; }
+  const std::string& base_dir() const { return base_dir_; }
+
+private:
+  static toml::table parse_text(std::string_view text, const std::string& origin) {
+    try {
+      return toml::parse(text, origin);
+    } catch (const toml::parse_error& e) {
+      const auto& where = e.source().begin;
+      throw Error(fmt::format("{}:{}:{}: {}", origin, where.line, where.column, e.description()));
+    }
+  }
+
+  static std::string kind(const toml::node& n) {
+    switch (n.type()) {
+      case toml::node_type::table: return "a table";
+      case toml::node_type::array: return "an array";
+      case toml::node_type::string: return fmt::format("the string \"{}\"", *n.value<std::string>());
+      case toml::node_type::integer:
+      case toml::node_type::floating_point: return fmt::format("the number {}", *n.value<double>());
+      case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
+      default: return "a date/time";
+    }
+  }
+
+  static bool same_kind(const toml::node& a, const toml::node& b) {
+    if (a.is_number() && b.is_number()) return true;
+    return a.type() == b.type();
+  }
+
+  static void merge(toml::table& into, const toml::table& layer, const std::string& prefix, const std::string& origin) {
+    for (const auto& [k, v] : layer) {
+      const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+      toml::node* existing = into.get(k.str());
+      CROSSWIND_REQUIRE(existing != nullptr, "{}: unknown case key '{}'", origin, key);
+      if (existing->is_table()) {
+        CROSSWIND_REQUIRE(v.is_table(), "{}: case key '{}' is a table, got {}", origin, key, kind(v));
+        merge(*existing->as_table(), *v.as_table(), key, origin);
+        continue;
+      }
+      CROSSWIND_REQUIRE(same_kind(*existing, v), "{}: case key '{}' must be like its default ({}), got {}", origin, key,
+                        kind(*existing), kind(v));
+      // An integer default (a count) must stay an integer; a real one stays real.
+      CROSSWIND_REQUIRE(!(existing->is_integer() && v.is_floating_point()),
+                        "{}: case key '{}' must be an integer, got {}", origin, key, kind(v));
+      if (existing->is_floating_point() && v.is_integer())
+        into.insert_or_assign(k.str(), static_cast<double>(*v.value<int64_t>()));
+      else
+        v.visit([&](const auto& value) { into.insert_or_assign(k.str(), value); });
+    }
+  }
+
+  const toml::node& node(const std::string& key) const {
+    const toml::node* n = table_.at_path(key).node();
+    CROSSWIND_REQUIRE(n != nullptr, "case key '{}' is not in the schema", key);
+    return *n;
+  }
+
+  static std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t");
+    const auto e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string{} : s.substr(b, e - b + 1);
+  }
+
+  toml::table table_;
+  std::vector<std::string> sources_;
+  std::string base_dir_ = ".";
+};
+
+} // namespace crosswind::io

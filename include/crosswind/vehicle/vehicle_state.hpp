@@ -1,0 +1,30 @@
+#pragma once
+/// \file vehicle_state.hpp
+/// \brief The integrated state of the planar vehicle and its steering wheel.
+
+namespace crosswind::vehicle {
+
+/// State X, Y, ψ, U, V, r of eqs 5-7 and A, dA/dt of eq 9 (frames: core/exchange.hpp).
+struct VehicleState {
+  double X = 0.0;    ///< ground position of the CG along the track [m]
+  double Y = 0.0;    ///< ground position of the CG across the track, + left [m]
+  double psi = 0.0;  ///< yaw angle [rad]
+  double U = 25.1;   ///< longitudinal velocity, body frame [m/s]
+  double V = 0.0;    ///< lateral velocity, body frame [m/s]
+  double r = 0.0;    ///< yaw rate [rad/s]
+  double A = 0.0;    ///< steering-wheel angle [rad], + turns the front wheels left
+  double dA = 0.0;   ///< steering-wheel rate [rad/s]
+
+  static constexpr int size = 8;
+  double& operator[](int i) { return (&X)[i]; }
+  double operator[](int i) const { return (&X)[i]; }
+};
+
+/// a + h b, component-wise (the RK4 stage update).
+inline VehicleState axpy(const VehicleState& a, double h, const VehicleState& b) {
+  VehicleState s;
+  for (int i = 0; i < VehicleState::size; ++i) s[i] = a[i] + h * b[i];
+  return s;
+}
+
+} // namespace crosswind::vehicle

@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Plots of a truck_gust run, shaped like the paper's figures.
+
+    python3 scripts/plot_truck_gust.py [OUT_DIR]     (default out/truck_gust)
+
+Reads OUT_DIR/<variant>.csv for every variant present and writes, in OUT_DIR:
+  fig03_crosswind.png   crosswind at the centre of gravity versus time (paper Fig 3)
+  fig07_aero_loads.png  side force Fw and yaw moment Mw versus time (paper Fig 7)
+  fig10_deviation_yaw.png  lateral deviation Y and yaw angle psi versus time (paper Fig 10)
+"""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+VARIANTS = ["coupled", "one-way", "quasi-steady", "quasi-steady-fixed", "strip", "replay"]
+STYLE = {
+    "coupled": dict(color="k", lw=1.8, label="fully coupled (LES)"),
+    "one-way": dict(color="tab:gray", lw=1.5, label="one-way coupled (LES, fixed attitude)"),
+    "quasi-steady": dict(color="tab:blue", lw=1.5, label="quasi-steady"),
+    "quasi-steady-fixed": dict(color="tab:blue", lw=1.2, ls="--", label="quasi-steady, fixed attitude"),
+    "strip": dict(color="tab:red", lw=1.3, label="strip theory"),
+    "replay": dict(color="tab:green", lw=1.2, ls=":", label="replay"),
+}
+
+
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else "out/truck_gust"
+    runs = {}
+    for v in VARIANTS:
+        p = os.path.join(out, v + ".csv")
+        if os.path.exists(p):
+            runs[v] = read(p)
+    if not runs:
+        sys.exit(f"plot_truck_gust: no variant CSV in {out}")
+
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    first = next(iter(runs.values()))
+    ax.plot(first["t"], first["Vcw"], color="k")
+    ax.set(xlabel="t [s]", ylabel="crosswind at the CG [m/s]", title="Crosswind profile (cf. paper Fig 3)")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig03_crosswind.png"), dpi=120)
+    plt.close(fig)
+
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for v, d in runs.items():
+        a1.plot(d["t"], [x / 1e3 for x in d["Fw"]], **STYLE[v])
+        a2.plot(d["t"], [x / 1e3 for x in d["Mw"]], **STYLE[v])
+    a1.set(ylabel="Fw [kN]", title="Aerodynamic side force and yaw moment (cf. paper Fig 7)")
+    a2.set(xlabel="t [s]", ylabel="Mw [kN m]")
+    for a in (a1, a2):
+        a.grid(alpha=0.3)
+        a.set_xlim(0, 10)
+    a1.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig07_aero_loads.png"), dpi=120)
+    plt.close(fig)
+
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for v, d in runs.items():
+        a1.plot(d["t"], d["Y"], **STYLE[v])
+        a2.plot(d["t"], [math.degrees(x) for x in d["psi"]], **STYLE[v])
+    a1.set(ylabel="Y [m]", title="Lateral deviation and yaw angle (cf. paper Fig 10)")
+    a2.set(xlabel="t [s]", ylabel="psi [deg]")
+    for a in (a1, a2):
+        a.grid(alpha=0.3)
+    a1.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig10_deviation_yaw.png"), dpi=120)
+    plt.close(fig)
+    print(f"plot_truck_gust: wrote fig03_crosswind.png, fig07_aero_loads.png, fig10_deviation_yaw.png in {out}")
+
+
+if __name__ == "__main__":
+    main()
