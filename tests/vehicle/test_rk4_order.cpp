@@ -48,14 +48,16 @@ TYPED_TEST_SUITE(Rk4Order, Tires);
 
 TYPED_TEST(Rk4Order, ErrorFallsSixteenfoldPerHalving) {
   const double T = 1.0;
-  const auto reference = integrate<TypeParam>(1.25e-4, T);
-  const double e1 = distance(integrate<TypeParam>(4.0e-3, T), reference);
-  const double e2 = distance(integrate<TypeParam>(2.0e-3, T), reference);
-  const double e3 = distance(integrate<TypeParam>(1.0e-3, T), reference);
+  const auto reference = integrate<TypeParam>(2.5e-4, T);
+  const double e1 = distance(integrate<TypeParam>(8.0e-3, T), reference);
+  const double e2 = distance(integrate<TypeParam>(4.0e-3, T), reference);
+  const double e3 = distance(integrate<TypeParam>(2.0e-3, T), reference);
   const double order12 = std::log2(e1 / e2), order23 = std::log2(e2 / e3);
   // The reference is 8x finer than the finest run, so its own error is 8^4 = 4096x
   // smaller: the observed order must be 4 within 0.3 (asymptotic range check).
   EXPECT_NEAR(order12, 4.0, 0.3) << "errors " << e1 << " " << e2 << " " << e3;
   EXPECT_NEAR(order23, 4.0, 0.3) << "errors " << e1 << " " << e2 << " " << e3;
-  EXPECT_GT(e3, 1e-13) << "errors too small to measure an order";
+  // The implicit a_y / delta solve stops at 1e-11 relative residuals, which moves the 1 s
+  // state by ~1e-11 at most; the errors measured must stay well above that floor.
+  EXPECT_GT(e3, 3e-11) << "errors too small to measure an order: " << e1 << " " << e2 << " " << e3;
 }

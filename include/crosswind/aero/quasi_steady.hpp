@@ -32,6 +32,17 @@ struct QuasiSteadyParams {
   /// Body-x position, relative to the CG and + forward, of the point eq 12's moment is taken
   /// about [m] (aero.x_moment_ref): 0 reads it as the CG; mid-wheelbase is its body x.
   double x_moment_ref = 0.0;
+  /// Largest |β| at which the coefficients hold [deg] (aero.beta_limit): the paper's
+  /// polynomials are fitted on 0–45° and diverge beyond (Cs(90°) = −13). Past the limit
+  /// the coefficients keep their value at the limit, with the sign of β: a truck that has
+  /// turned across the wind is outside what eqs 13, 14 describe, and this keeps its loads
+  /// bounded instead of letting an extrapolated polynomial feed energy in.
+  double beta_limit_deg = 45.0;
+
+  /// β [deg] limited to ±beta_limit_deg, at which Cs and Cym are evaluated.
+  KOKKOS_INLINE_FUNCTION double coefficient_angle(double beta_deg) const {
+    return math::clamp(beta_deg, -beta_limit_deg, beta_limit_deg);
+  }
 };
 
 /// \brief Throws crosswind::Error naming the case-file key of the first bad parameter.
@@ -42,6 +53,8 @@ inline void validate(const QuasiSteadyParams& p) {
   CROSSWIND_REQUIRE(p.moment_sign == 1.0 || p.moment_sign == -1.0, "aero.moment_sign must be +1 or -1, got {}",
                     p.moment_sign);
   CROSSWIND_REQUIRE(std::isfinite(p.x_moment_ref), "aero.x_moment_ref must be finite, got {} m", p.x_moment_ref);
+  CROSSWIND_REQUIRE(p.beta_limit_deg > 0.0 && p.beta_limit_deg <= 180.0,
+                    "aero.beta_limit must lie in (0, 180] degrees, got {}", p.beta_limit_deg);
   CROSSWIND_REQUIRE(p.Cs.terms() > 0, "aero.cs must hold at least one coefficient");
   CROSSWIND_REQUIRE(p.Cym.terms() > 0, "aero.cym must hold at least one coefficient");
   for (int k = 1; k <= p.Cs.degree(); k += 2)
@@ -59,7 +72,7 @@ inline constexpr double deg_per_rad = 180.0 / math::pi;
 /// \param Vcw crosswind at the CG, reported for output [m/s]
 KOKKOS_INLINE_FUNCTION AeroLoads quasi_steady_loads(const QuasiSteadyParams& p, const RelativeWind& w, double Vcw) {
   const double qS = 0.5 * p.rho * p.S * w.VR * w.VR;
-  const double beta_deg = w.beta * deg_per_rad;
+  const double beta_deg = p.coefficient_angle(w.beta * deg_per_rad);
   AeroLoads out;
   out.Fw = qS * p.Cs(beta_deg);
   out.Mw = p.moment_sign * qS * p.L * p.Cym(beta_deg) + p.x_moment_ref * out.Fw;

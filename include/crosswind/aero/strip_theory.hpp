@@ -166,7 +166,7 @@ public:
       const double x = strip_.x_tail + (i + 0.5) * dx_;
       const RelativeWind w = relative_wind(band_(k.X + x * cp, k.t), sp, cp, k.U, k.V + x * k.r);
       const double qS = half_rho_S * w.VR * w.VR;
-      const double beta_deg = w.beta * deg_per_rad;
+      const double beta_deg = p_.coefficient_angle(w.beta * deg_per_rad);
       const double cs = p_.Cs(beta_deg);
       if (weights_.empty()) {
         // Cs·φ integrated over the slice: ∫φ = (Δx/ℓ)[1 + k(x_i − x_c)],

@@ -67,80 +67,85 @@ struct TruckGustCase {
 };
 
 namespace detail {
+/// A real number as TOML writes it: always with a decimal point or exponent, so that it
+/// reads back as a float (3.0, not the integer 3).
+inline std::string real(double x) {
+  std::string t = fmt::format("{:.10g}", x);
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+  return t;
+}
+
 inline std::string toml_list(const aero::OddPolynomial& p) {
   std::string s = "[";
-  for (int k = 1; k <= p.degree(); k += 2) s += fmt::format("{}{:.10g}", k == 1 ? "" : ", ", p.coefficient(k));
+  for (int k = 1; k <= p.degree(); k += 2) s += fmt::format("{}{}", k == 1 ? "" : ", ", real(p.coefficient(k)));
   return s + "]";
 }
 } // namespace detail
 
 /// The embedded default case (the paper's): every key of the schema with its default.
 inline std::string default_truck_gust_toml() {
+  using detail::real;
   const TruckGustCase d;
   std::string t;
   t += fmt::format(R"(# crosswind truck gust case. Units SI, angles in radians unless a key says otherwise.
 [run]
-duration = {:.10g}          # simulated time [s]
-vehicle_dt = {:.10g}        # RK4 step of the vehicle [s] (paper: 5e-5)
-coupling_dt = {:.10g}       # exchange interval with the aerodynamics [s]
-output_interval = {:.10g}   # interval of CSV rows [s]
+duration = {}          # simulated time [s]
+vehicle_dt = {}        # RK4 step of the vehicle [s] (paper: 5e-5)
+coupling_dt = {}       # exchange interval with the aerodynamics [s]
+output_interval = {}   # interval of CSV rows [s]
 
 [initial]
-X = {:.10g}
-Y = {:.10g}
-psi = {:.10g}
-U = {:.10g}                  # running speed [m/s] (paper: 25.1)
-V = {:.10g}
-r = {:.10g}
-A = {:.10g}                  # steering-wheel angle [rad]
+X = {}
+Y = {}
+psi = {}
+U = {}                  # running speed [m/s] (paper: 25.1)
+V = {}
+r = {}
+A = {}                  # steering-wheel angle [rad]
 )",
-                   d.run.duration, d.run.vehicle_dt, d.run.coupling_dt, d.run.output_interval, d.initial.X, d.initial.Y,
-                   d.initial.psi, d.initial.U, d.initial.V, d.initial.r, d.initial.A);
+                   real(d.run.duration), real(d.run.vehicle_dt), real(d.run.coupling_dt), real(d.run.output_interval), real(d.initial.X), real(d.initial.Y), real(d.initial.psi), real(d.initial.U), real(d.initial.V), real(d.initial.r), real(d.initial.A));
   const auto& v = d.vehicle;
   t += fmt::format(R"(
 [vehicle]
-mass = {:.10g}               # [kg] (paper: 9 000)
-yaw_inertia = {:.10g}        # [kg m^2]
-l_front = {:.10g}            # CG to front axle [m]
-l_middle = {:.10g}           # CG to middle axle [m]
-l_rear = {:.10g}             # CG to rear axle [m]
-track_front = {:.10g}        # [m]
-track_middle = {:.10g}       # [m]
-track_rear = {:.10g}         # [m]
-cg_height = {:.10g}          # [m]
-aero_height = {:.10g}        # height of the side force in the roll balance [m]
-gravity = {:.10g}
+mass = {}               # [kg] (paper: 9 000)
+yaw_inertia = {}        # [kg m^2]
+l_front = {}            # CG to front axle [m]
+l_middle = {}           # CG to middle axle [m]
+l_rear = {}             # CG to rear axle [m]
+track_front = {}        # [m]
+track_middle = {}       # [m]
+track_rear = {}         # [m]
+cg_height = {}          # [m]
+aero_height = {}        # height of the side force in the roll balance [m]
+gravity = {}
 aligning_torque_in_yaw = {}  # add the tires' aligning torques to eq 7 (paper: no)
 
 [body]
-length = {:.10g}
-width = {:.10g}
-height = {:.10g}
-front_overhang = {:.10g}     # nose to front axle [m]
+length = {}
+width = {}
+height = {}
+front_overhang = {}     # nose to front axle [m]
 )",
-                   v.mass, v.yaw_inertia, v.l_front, v.l_middle, v.l_rear, v.track_front, v.track_middle, v.track_rear,
-                   v.cg_height, v.aero_height, v.gravity, v.aligning_torque_in_yaw, d.body.length, d.body.width,
-                   d.body.height, d.body.front_overhang);
+                   real(v.mass), real(v.yaw_inertia), real(v.l_front), real(v.l_middle), real(v.l_rear), real(v.track_front), real(v.track_middle), real(v.track_rear), real(v.cg_height), real(v.aero_height), real(v.gravity), v.aligning_torque_in_yaw, real(d.body.length), real(d.body.width), real(d.body.height), real(d.body.front_overhang));
   const auto& s = d.steering;
   const auto& dr = d.driver;
   t += fmt::format(R"(
 [steering]                   # Table 1 of the paper
-wheel_radius = {:.10g}       # r [m]
-ratio_inverse = {:.10g}      # n [-]
-inertia = {:.10g}            # I [N m s^2/rad]
-damping = {:.10g}            # C [N m s/rad]
-stiffness = {:.10g}          # K_st [N m/rad]
+wheel_radius = {}       # r [m]
+ratio_inverse = {}      # n [-]
+inertia = {}            # I [N m s^2/rad]
+damping = {}            # C [N m s/rad]
+stiffness = {}          # K_st [N m/rad]
 
 [driver]
 model = "{}"                 # "yoshimoto" | "none" (steering wheel held)
-preview_time = {:.10g}       # tau [s]
-H = {:.10g}                  # gain, in the unit H_unit
+preview_time = {}       # tau [s]
+H = {}                  # gain, in the unit H_unit
 H_unit = "N/m"               # how Table 1's H = 3.9 is read: "N/m" (literal), "N/cm", "N/mm"
-reaction_interval = {:.10g}  # T_r [s]
-threshold = {:.10g}          # |eps| that wakes the driver [m]
+reaction_interval = {}  # T_r [s]
+threshold = {}          # |eps| that wakes the driver [m]
 )",
-                   s.wheel_radius, s.ratio_inverse, s.inertia, s.damping, s.stiffness, d.driver_model, dr.preview_time,
-                   dr.gain, dr.reaction_interval, dr.threshold);
+                   real(s.wheel_radius), real(s.ratio_inverse), real(s.inertia), real(s.damping), real(s.stiffness), d.driver_model, real(dr.preview_time), real(dr.gain), real(dr.reaction_interval), real(dr.threshold));
   t += fmt::format(R"(
 [tire]
 model = "{}"                 # "magic_formula" | "linear" | "table"
@@ -148,25 +153,25 @@ pac2002_file = ""            # PAC2002 TOML; empty: the embedded 315/80 R22.5 se
 table_file = ""              # CSV Fz,alpha,Fy,Mz; empty: the shipped table
 
 [tire.linear]                # C(Fz) = Fz (c1 - c2 Fz), Mz = -t_p(Fz) Fy
-c1 = {:.10g}                 # [1/rad]
-c2 = {:.10g}                 # [1/(rad N)]
-trail = {:.10g}              # pneumatic trail t_p at nominal_load [m]
-trail_load_slope = {:.10g}   # dt_p/dFz at nominal_load [m/N]
-trail_load_curvature = {:.10g} # [m/N^2]
-nominal_load = {:.10g}       # [N]
+c1 = {}                 # [1/rad]
+c2 = {}                 # [1/(rad N)]
+trail = {}              # pneumatic trail t_p at nominal_load [m]
+trail_load_slope = {}   # dt_p/dFz at nominal_load [m/N]
+trail_load_curvature = {} # [m/N^2]
+nominal_load = {}       # [N]
 )",
-                   d.tire_model, d.linear.c1, d.linear.c2, d.linear.trail, d.linear.trail_load_slope,
-                   d.linear.trail_load_curvature, d.linear.nominal_load);
+                   d.tire_model, real(d.linear.c1), real(d.linear.c2), real(d.linear.trail), real(d.linear.trail_load_slope), real(d.linear.trail_load_curvature), real(d.linear.nominal_load));
   const auto& a = d.aero;
   t += fmt::format(R"(
 [aero]
-rho = {:.10g}                # [kg/m^3]
-frontal_area = {:.10g}       # S of eqs 11, 12 [m^2]
-reference_length = {:.10g}   # L_wheel of eq 12 [m]
+rho = {}                # [kg/m^3]
+frontal_area = {}       # S of eqs 11, 12 [m^2]
+reference_length = {}   # L_wheel of eq 12 [m]
 cs = {}                      # Cs(beta) = c1 b + c3 b^3 + c5 b^5, beta in degrees (eq 13)
 cym = {}                     # Cym(beta), eq 14
 moment_reference = "cg"      # point eq 12's moment is about: "cg" | "mid_wheelbase"
-moment_sign = {:.10g}        # +1: positive Cym turns the nose downwind; -1: into the wind
+moment_sign = {}        # +1: positive Cym turns the nose downwind; -1: into the wind
+beta_limit = {}         # |beta| [deg] beyond which Cs, Cym keep their value at the limit
 replay_file = ""             # CSV with t,Fw,Mw for the replay variant
 
 [aero.strip]
@@ -174,15 +179,13 @@ slices = {}                  # slices of the strip-theory provider along the bod
 distribution = ""            # CSV beta_deg,s,f of the side-force density; empty: linear default
 
 [gust]
-x_start = {:.10g}            # ground X of the upstream edge [m]
-width = {:.10g}              # [m] (paper: 50.3)
-peak_speed = {:.10g}         # [m/s] (paper: 25.1)
-rise_length = {:.10g}        # half-cosine ramp of each edge [m] (0: ideal step)
-direction = {:.10g}          # +1: the wind blows towards +Y; -1: towards -Y
+x_start = {}            # ground X of the upstream edge [m]
+width = {}              # [m] (paper: 50.3)
+peak_speed = {}         # [m/s] (paper: 25.1)
+rise_length = {}        # half-cosine ramp of each edge [m] (0: ideal step)
+direction = {}          # +1: the wind blows towards +Y; -1: towards -Y
 )",
-                   a.rho, a.S, a.L, detail::toml_list(a.Cs), detail::toml_list(a.Cym), a.moment_sign,
-                   d.strip.slices, d.gust.x_start, d.gust.width, d.gust.peak_speed, d.gust.rise_length,
-                   d.gust.direction);
+                   real(a.rho), real(a.S), real(a.L), detail::toml_list(a.Cs), detail::toml_list(a.Cym), real(a.moment_sign), real(a.beta_limit_deg), d.strip.slices, real(d.gust.x_start), real(d.gust.width), real(d.gust.peak_speed), real(d.gust.rise_length), real(d.gust.direction));
   return t;
 }
 
@@ -270,6 +273,7 @@ inline TruckGustCase read_truck_gust_case(const io::CaseConfig& c) {
   a.Cs = aero::OddPolynomial::from_coefficients(c.numbers("aero.cs"));
   a.Cym = aero::OddPolynomial::from_coefficients(c.numbers("aero.cym"));
   a.moment_sign = c.number("aero.moment_sign");
+  a.beta_limit_deg = c.number("aero.beta_limit");
   k.moment_reference = c.string("aero.moment_reference");
   CROSSWIND_REQUIRE(k.moment_reference == "cg" || k.moment_reference == "mid_wheelbase",
                     "aero.moment_reference must be \"cg\" or \"mid_wheelbase\", got \"{}\"", k.moment_reference);

@@ -10,6 +10,8 @@
 #include <crosswind/core/error.hpp>
 #include <crosswind/core/exchange.hpp>
 #include <crosswind/vehicle/axle_loads.hpp>
+#include <crosswind/vehicle/detail/bracketed_root.hpp>
+#include <crosswind/vehicle/detail/broyden2.hpp>
 #include <crosswind/vehicle/driver/driver_contract.hpp>
 #include <crosswind/vehicle/steering/steering_contract.hpp>
 #include <crosswind/vehicle/tire/tire_contract.hpp>
@@ -30,7 +32,7 @@ struct VehicleEvaluation {
   std::array<double, 6> Fy{};        ///< lateral tire forces, wheel frame [N]
   std::array<double, 6> Mz{};        ///< aligning torques [N m]
   AeroLoads aero{};                  ///< aerodynamic loads used
-  int load_iterations = 0;           ///< passes of the load-transfer fixed point
+  int load_iterations = 0;           ///< passes of the a_y / δ iteration (-1: the bracketed fallback ran)
 };
 
 /// \brief Planar truck: state X, Y, ψ, U, V, r, A, dA/dt; three axles with two tires each.
@@ -42,11 +44,11 @@ struct VehicleEvaluation {
 /// Right-hand side, in the order the code follows:
 ///  1. aerodynamic loads F_w, M_w from the provider at the stage's kinematics;
 ///  2. tire loads: static pitch balance plus roll transfer from a_y and F_w (axle_loads.hpp);
-///  3. front-wheel angle δ from the implicit eq 10 (solved by the steering policy);
+///  3. front-wheel angle δ from eq 10 through the steering policy;
 ///  4. slip angles α_ij = δ_i − atan2(V + x_i r, U − y_j r) at each tire's position;
 ///  5. tire forces; Fx = 0 (paper), so Fx' = −Fy sin δ_i, Fy' = Fy cos δ_i;
-///  6. a_y = (ΣFy' + F_w)/m closes the loop of step 2: steps 2-6 are repeated until a_y
-///     is converged (the loads depend on a_y, which depends on the tire forces);
+///  6. a_y = (ΣFy' + F_w)/m and eq 10 close the loops of steps 2 and 3: steps 2-6 are
+///     repeated until a_y and δ are converged to round-off;
 ///  7. eqs 5-7 and 9.
 /// Eq 7's moment of each tire force is x Fy' − y Fx' with y + to the left; the paper's
 /// (Fx'_i1 − Fx'_i2) d_i/2 is the same term with its own side numbering.
@@ -72,7 +74,7 @@ public:
     half_track_[0] = 0.5 * p_.track_front;
     half_track_[1] = 0.5 * p_.track_middle;
     half_track_[2] = 0.5 * p_.track_rear;
-    delta_guess_ = steering_rigid_guess(initial.A);
+    delta_guess_ = steering_.wheel_angle(initial.A, 0.0);
   }
 
   /// One RK4 step of length dt [s]. The driver is sampled once, at the step start.
@@ -113,57 +115,46 @@ public:
     e.aero = aero.evaluate(k);
     const double Fw = e.aero.Fw;
 
-    double ay = ay_guess_;
-    double sum_fx = 0.0, sum_fy = 0.0, yaw = 0.0;
-    for (int pass = 1;; ++pass) {
-      e.Fz = axle_load(p_, axle_static_, ay, Fw);
-      // Velocity angles of the six tire positions do not depend on δ; compute them once.
-      std::array<double, 6> theta{};
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 2; ++j) {
-          const double y = j == 0 ? half_track_[i] : -half_track_[i];
-          theta[2 * i + j] = std::atan2(s.V + x_[i] * s.r, s.U - y * s.r);
-        }
-      auto front_torque = [&](double delta) {
-        return tires_[0].evaluate(e.Fz[0], delta - theta[0], tire::Side::left).Mz +
-               tires_[0].evaluate(e.Fz[1], delta - theta[1], tire::Side::right).Mz;
+    // Velocity angles of the six contact points do not depend on δ or the loads.
+    std::array<double, 6> theta{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 2; ++j)
+        theta[2 * i + j] = std::atan2(s.V + x_[i] * s.r, s.U - side_y(i, j) * s.r);
+
+    // Two implicit relations close the right-hand side: a_y (the loads depend on it, and it
+    // on the tire forces) and δ (eq 10: it depends on the front aligning torque, which
+    // depends on δ). Each pass evaluates the six tires once at (a_y, δ). Broyden's method
+    // on the two residuals updates both (its first step is the plain fixed-point step);
+    // should it not converge, a bracketed nested solve that cannot diverge takes over.
+    // Either way the forces returned belong to the converged a_y and δ.
+    Pass pass{};
+    auto at = [&](double ay, double delta) {
+      pass = tire_pass(s, theta, Fw, ay, delta, e);
+      return pass;
+    };
+    detail::Broyden2 solver({ay_guess_ / kAyScale, delta_guess_ / kDeltaScale});
+    bool converged = false;
+    for (int n = 1; n <= 25; ++n) {
+      at(solver.x[0] * kAyScale, solver.x[1] * kDeltaScale);
+      e.load_iterations = n;
+      if ((converged = pass.converged())) break;
+      solver.step({pass.ay_residual / kAyScale, pass.delta_residual / kDeltaScale});
+    }
+    if (!converged) {
+      const double ay0 = ay_guess_, delta0 = delta_guess_;  // not the iterate Broyden left
+      auto delta_for = [&](double ay) {
+        return detail::bracketed_root([&](double d) { return at(ay, d).delta_residual; }, delta0, 1e-3,
+                                      1e-13 * (1.0 + std::abs(delta0)), "front-wheel angle (eq 10)");
       };
-      e.delta = steering_.front_wheel_angle(s.A, front_torque, delta_guess_);
-      sum_fx = sum_fy = yaw = 0.0;
-      double sum_mz = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        const double steer = i == 0 ? e.delta : 0.0;
-        const double c = i == 0 ? std::cos(steer) : 1.0;
-        const double sn = i == 0 ? std::sin(steer) : 0.0;
-        for (int j = 0; j < 2; ++j) {
-          const int n = 2 * i + j;
-          const double y = j == 0 ? half_track_[i] : -half_track_[i];
-          e.alpha[n] = steer - theta[n];
-          const tire::TireForces f = tires_[i].evaluate(e.Fz[n], e.alpha[n], j == 0 ? tire::Side::left : tire::Side::right);
-          e.Fy[n] = f.Fy;
-          e.Mz[n] = f.Mz;
-          const double fx_body = -f.Fy * sn;
-          const double fy_body = f.Fy * c;
-          sum_fx += fx_body;
-          sum_fy += fy_body;
-          yaw += x_[i] * fy_body - y * fx_body;
-          sum_mz += f.Mz;
-        }
-      }
-      e.front_torque = e.Mz[0] + e.Mz[1];
-      if (p_.aligning_torque_in_yaw) yaw += sum_mz;
-      const double ay_new = (sum_fy + Fw) / p_.mass;
-      e.load_iterations = pass;
-      const bool converged = std::abs(ay_new - ay) <= 1e-12 * (1.0 + std::abs(ay_new));
-      ay = ay_new;
-      if (converged) break;
-      CROSSWIND_REQUIRE(pass < 50, "vehicle: the load-transfer iteration did not converge at t = {} s (a_y = {} m/s^2)",
-                        t, ay);
+      const double ay = detail::bracketed_root([&](double a) { return at(a, delta_for(a)).ay_residual; }, ay0, 0.1,
+                                               1e-11 * (1.0 + std::abs(ay0)), "lateral load transfer");
+      at(ay, delta_for(ay));
+      e.load_iterations = -1;  // marks the fallback
     }
     // Warm starts only: the converged answer does not depend on them.
-    ay_guess_ = ay;
+    ay_guess_ = e.ay;
     delta_guess_ = e.delta;
-    e.ay = ay;
+    const double sum_fx = pass.sum_fx, sum_fy = pass.sum_fy, yaw = pass.yaw;
 
     const double cpsi = std::cos(s.psi), spsi = std::sin(s.psi);
     e.rate.X = s.U * cpsi - s.V * spsi;
@@ -202,9 +193,53 @@ private:
     if (driver_.holds_wheel()) return 0.0;
     return steering_.wheel_acceleration(s.A, s.dA, driver_.steering_force(), front_torque);
   }
-  double steering_rigid_guess(double A) const {
-    return steering_.front_wheel_angle(A, [](double) { return 0.0; }, 0.0);
+  double side_y(int axle, int side) const { return side == 0 ? half_track_[axle] : -half_track_[axle]; }
+
+  // Sums and residuals of one evaluation of the six tires at a given (a_y, δ).
+  struct Pass {
+    double sum_fx, sum_fy, yaw, ay_residual, delta_residual, ay, delta;
+    // Tolerances a few hundred ulps above the round-off of the tire sums: tighter, and an
+    // iteration would wander in the noise.
+    bool converged() const {
+      return std::abs(ay_residual) <= 1e-11 * (1.0 + std::abs(ay)) &&
+             std::abs(delta_residual) <= 1e-13 * (1.0 + std::abs(delta));
+    }
+  };
+
+  Pass tire_pass(const VehicleState& s, const std::array<double, 6>& theta, double Fw, double ay, double delta,
+                 VehicleEvaluation& e) const {
+    e.Fz = axle_load(p_, axle_static_, ay, Fw);
+    e.ay = ay;
+    e.delta = delta;
+    const double cd = std::cos(delta), sd = std::sin(delta);
+    Pass out{0.0, 0.0, 0.0, 0.0, 0.0, ay, delta};
+    double sum_mz = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const bool front = i == 0;
+      for (int j = 0; j < 2; ++j) {
+        const int n = 2 * i + j;
+        e.alpha[n] = (front ? delta : 0.0) - theta[n];
+        const tire::TireForces f = tires_[i].evaluate(e.Fz[n], e.alpha[n], j == 0 ? tire::Side::left : tire::Side::right);
+        e.Fy[n] = f.Fy;
+        e.Mz[n] = f.Mz;
+        const double fx_body = front ? -f.Fy * sd : 0.0;
+        const double fy_body = front ? f.Fy * cd : f.Fy;
+        out.sum_fx += fx_body;
+        out.sum_fy += fy_body;
+        out.yaw += x_[i] * fy_body - side_y(i, j) * fx_body;
+        sum_mz += f.Mz;
+      }
+    }
+    e.front_torque = e.Mz[0] + e.Mz[1];
+    if (p_.aligning_torque_in_yaw) out.yaw += sum_mz;
+    out.ay_residual = (out.sum_fy + Fw) / p_.mass - ay;
+    out.delta_residual = steering_.wheel_angle(s.A, e.front_torque) - delta;
+    return out;
   }
+
+  // Typical sizes of a_y [m/s^2] and δ [rad]: the solver works on scaled unknowns.
+  static constexpr double kAyScale = 1.0;
+  static constexpr double kDeltaScale = 0.01;
 
   TruckParams p_;
   std::array<Tire, 3> tires_;

@@ -3,8 +3,6 @@
 /// \brief The paper's steering system: a column with inertia, damping and torsional
 /// compliance between the steering wheel and the front wheels (eqs 9, 10; Table 1).
 
-#include <cmath>
-
 #include <crosswind/core/error.hpp>
 #include <crosswind/vehicle/steering/steering_contract.hpp>
 
@@ -17,7 +15,6 @@ struct PaperSteeringParams {
   double inertia = 57.0;        ///< equivalent inertia I [N m s^2/rad]
   double damping = 4.2e3;       ///< equivalent damping C [N m s/rad]
   double stiffness = 9.7e4;     ///< equivalent elastic coefficient K_st [N m/rad]
-  double tolerance = 1e-13;     ///< convergence of the implicit δ solve [rad]
 
   void validate() const {
     CROSSWIND_REQUIRE(wheel_radius > 0.0, "steering.wheel_radius must be positive, got {} m", wheel_radius);
@@ -25,7 +22,6 @@ struct PaperSteeringParams {
     CROSSWIND_REQUIRE(inertia > 0.0, "steering.inertia must be positive, got {}", inertia);
     CROSSWIND_REQUIRE(damping >= 0.0, "steering.damping must be >= 0, got {}", damping);
     CROSSWIND_REQUIRE(stiffness > 0.0, "steering.stiffness must be positive, got {}", stiffness);
-    CROSSWIND_REQUIRE(tolerance > 0.0, "steering.tolerance must be positive, got {}", tolerance);
   }
 };
 
@@ -38,29 +34,9 @@ public:
   PaperSteering() = default;
   explicit PaperSteering(const PaperSteeringParams& p) : p_(p) { p_.validate(); }
 
-  /// Solves δ − n A − T(δ)/K_st = 0 by a secant iteration started at `guess` (the previous
-  /// solution, or the rigid value n A).
-  /// g'(δ) = 1 − T'(δ)/K_st ≥ 1 because the aligning torque falls as δ (and the front slip)
-  /// grows in the tire's working range, so the root is unique and the iteration converges
-  /// in a handful of steps; a failure to converge is reported, never hidden.
-  template <class FrontTorque>
-  double front_wheel_angle(double A, FrontTorque&& front_torque, double guess) const {
-    const double rigid = p_.ratio_inverse * A;
-    auto residual = [&](double delta) { return delta - rigid - front_torque(delta) / p_.stiffness; };
-    double d0 = guess;
-    double g0 = residual(d0);
-    double d1 = d0 - g0; // first secant point: a Newton step with g' ≈ 1
-    for (int it = 0; it < 60; ++it) {
-      if (std::abs(d1 - d0) <= p_.tolerance) return d1;
-      const double g1 = residual(d1);
-      if (g1 == 0.0 || g1 == g0) return d1;
-      const double d2 = d1 - g1 * (d1 - d0) / (g1 - g0);
-      d0 = d1;
-      g0 = g1;
-      d1 = d2;
-    }
-    CROSSWIND_REQUIRE(false, "steering: the implicit front-wheel angle (eq 10) did not converge at A = {} rad", A);
-    return d1;
+  /// Eq 10: δ = n A + T/K_st, with T the summed aligning torque of the front tires.
+  double wheel_angle(double A, double front_torque) const {
+    return p_.ratio_inverse * A + front_torque / p_.stiffness;
   }
 
   /// Eq 9 solved for d²A/dt²; K_st (n A − δ) = −T by eq 10.

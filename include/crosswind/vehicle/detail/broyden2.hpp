@@ -1,0 +1,48 @@
+#pragma once
+/// \file broyden2.hpp
+/// \brief Broyden's method for two unknowns (the vehicle's a_y and δ relations).
+
+#include <array>
+
+namespace crosswind::vehicle::detail {
+
+/// Solves r(x) = 0 for x in R², where r(x) = F(x) − x for a fixed-point map F, one residual
+/// at a time: call step(r(x)) and read the next x. The Jacobian estimate starts at −I (so
+/// the first step is the fixed-point step x + r) and gets Broyden's rank-one secant update.
+struct Broyden2 {
+  std::array<double, 2> x;
+  std::array<double, 4> J{-1.0, 0.0, 0.0, -1.0};  // row-major dr/dx estimate
+  std::array<double, 2> r_prev{}, dx{};
+  bool has_prev = false;
+
+  explicit Broyden2(const std::array<double, 2>& x0) : x(x0) {}
+
+  void step(const std::array<double, 2>& r) {
+    if (has_prev) {
+      const double dr0 = r[0] - r_prev[0], dr1 = r[1] - r_prev[1];
+      const double q = dx[0] * dx[0] + dx[1] * dx[1];
+      if (q > 0.0) {
+        const double u0 = (dr0 - (J[0] * dx[0] + J[1] * dx[1])) / q;
+        const double u1 = (dr1 - (J[2] * dx[0] + J[3] * dx[1])) / q;
+        J[0] += u0 * dx[0];
+        J[1] += u0 * dx[1];
+        J[2] += u1 * dx[0];
+        J[3] += u1 * dx[1];
+      }
+    }
+    const double det = J[0] * J[3] - J[1] * J[2];
+    if (det != 0.0) {
+      dx[0] = -(J[3] * r[0] - J[1] * r[1]) / det;
+      dx[1] = -(-J[2] * r[0] + J[0] * r[1]) / det;
+    } else {  // a degenerate estimate: restart from the fixed-point step
+      J = {-1.0, 0.0, 0.0, -1.0};
+      dx = r;
+    }
+    r_prev = r;
+    has_prev = true;
+    x[0] += dx[0];
+    x[1] += dx[1];
+  }
+};
+
+} // namespace crosswind::vehicle::detail
