@@ -48,16 +48,18 @@ configure_file(cmake/crosswindKokkosFixup.cmake "${PROJECT_BINARY_DIR}/crosswind
 
 if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
-  # Warnings for our own targets only; never a global flag change.
-  add_library(crosswind_warnings INTERFACE)
-  target_compile_options(crosswind_warnings INTERFACE -Wall -Wextra -Wpedantic)
 endif()
+# Warnings for our own tests, examples and benchmarks only; never a global flag change.
+add_library(crosswind_warnings INTERFACE)
+target_compile_options(crosswind_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+if(CROSSWIND_BUILD_TESTS)
+  enable_testing()  # before the examples and benchmarks, whose smoke tests it registers
+endif()
 if(CROSSWIND_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(CROSSWIND_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(CROSSWIND_BUILD_BENCHMARKS)

@@ -1,6 +1,7 @@
 // truck_gust: the paper's truck driving through a crosswind band, with the aerodynamics
 // of each variant. Usage:
 //   truck_gust [CASE.toml] [--variants LIST] [--set key=value]... [--preset NAME] [--out DIR]
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -109,7 +110,7 @@ RunSummary run_variant(const TruckGustCase& k, const std::array<Tire, 3>& tires,
                                    "Fd", "ay", "Fz11", "Fz12", "Fz21", "Fz22", "Fz31", "Fz32"});
   RunSummary summary;
   cw::coupling::Run<Vehicle, Aero> run(std::move(truck), aero, k.run);
-  run.execute([&](double t, const Vehicle& v, const Aero& a) {
+  run.execute([&](double t, const Vehicle& v, const Aero& a) -> bool {
     const auto& s = v.state();
     const cw::vehicle::VehicleEvaluation e = v.evaluate(s, t, a);
     const double Fd = v.driver().steering_force();
@@ -117,6 +118,15 @@ RunSummary run_variant(const TruckGustCase& k, const std::array<Tire, 3>& tires,
              Fd, e.ay, e.Fz[0], e.Fz[1], e.Fz[2], e.Fz[3], e.Fz[4], e.Fz[5]});
     summary.add(t, s.Y, s.psi, e.aero.Fw, e.aero.Mw);
     if (summary.driver_start < 0.0 && Fd != 0.0) summary.driver_start = t;
+    // A truck turned across its path is outside what the tire data and the aerodynamic
+    // coefficients describe: record the event and end this variant there.
+    if (std::abs(s.psi) > 0.5 * cw::math::pi || s.U <= 0.0) {
+      summary.spin_out = t;
+      cw::log::warning("{}: the truck spun out at t = {:.2f} s (yaw angle {:.0f} deg); this variant ends there",
+                       csv_path, t, s.psi * 180.0 / cw::math::pi);
+      return false;
+    }
+    return true;
   });
   if constexpr (std::is_same_v<Driver, cw::vehicle::driver::Yoshimoto>) {
     if (run.vehicle().driver().active()) summary.driver_start = run.vehicle().driver().activation_time();
@@ -188,8 +198,8 @@ int main(int argc, char** argv) {
     std::string md = "# truck_gust summary\n\n";
     md += fmt::format("Case: {}; tire model `{}`, driver `{}`. Angles in degrees.\n\n",
                       fmt::join(config.sources(), " + "), k.tire_model, k.driver_model);
-    md += "| variant | max abs Y [m] | max psi [deg] | min psi [deg] | peak Fw [N] | peak Mw [N m] | trough Mw [N m] | driver starts [s] |\n";
-    md += "|---|---|---|---|---|---|---|---|\n";
+    md += "| variant | max abs Y [m] | max psi [deg] | min psi [deg] | peak Fw [N] | peak Mw [N m] | trough Mw [N m] | driver starts [s] | spun out [s] |\n";
+    md += "|---|---|---|---|---|---|---|---|---|\n";
     const double deg = 180.0 / cw::math::pi;
     for (const auto& variant : o.variants) {
       const std::string csv = o.out + "/" + variant + ".csv";
@@ -200,10 +210,11 @@ int main(int argc, char** argv) {
         });
       });
       cw::log::info("{}: wrote {}", variant, csv);
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", variant, fmt_extreme(s.max_abs_Y, ""),
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", variant, fmt_extreme(s.max_abs_Y, ""),
                         fmt_extreme(s.max_psi, "", deg), fmt_extreme(s.min_psi, "", deg), fmt_extreme(s.peak_Fw, ""),
                         fmt_extreme(s.peak_Mw, ""), fmt_extreme(s.trough_Mw, ""),
-                        s.driver_start < 0.0 ? std::string("never") : fmt::format("{:.2f}", s.driver_start));
+                        s.driver_start < 0.0 ? std::string("never") : fmt::format("{:.2f}", s.driver_start),
+                        s.spin_out < 0.0 ? std::string("no") : fmt::format("{:.2f}", s.spin_out));
     }
     std::ofstream(o.out + "/summary.md") << md;
     fmt::print("\n{}\n", md);

@@ -50,7 +50,9 @@ struct has_synchronize<A, std::void_t<decltype(std::declval<A&>().synchronize(0.
 /// Each coupling step: the provider is synchronised with the vehicle's kinematics (if it
 /// has `synchronize(t, BodyKinematics)`: the LES advances its flow there), then the vehicle
 /// advances over the step in RK4 sub-steps, evaluating the provider at every stage. The
-/// observer is called at t = 0 and after every output interval with (t, vehicle).
+/// observer is called at t = 0 and after every output interval with (t, vehicle, aero); an
+/// observer that returns bool ends the run early by returning false (an event such as a
+/// spin-out, not an error: everything recorded so far stands).
 template <class Vehicle, class Aero>
 class Run {
 public:
@@ -59,12 +61,19 @@ public:
     p_.validate();
   }
 
+  /// Runs to the end (returns true) or until the observer asks to stop (returns false).
   template <class Observer>
-  void execute(Observer&& observe) {
+  bool execute(Observer&& observe) {
     const std::int64_t substeps = RunParams::whole(p_.coupling_dt / p_.vehicle_dt, "", "");
     const std::int64_t per_output = RunParams::whole(p_.output_interval / p_.coupling_dt, "", "");
     const auto steps = static_cast<std::int64_t>(std::llround(p_.duration / p_.coupling_dt));
-    observe(vehicle_.time(), vehicle_, aero_);
+    auto keep_going = [&] {
+      if constexpr (std::is_same_v<decltype(observe(vehicle_.time(), vehicle_, aero_)), bool>)
+        return observe(vehicle_.time(), vehicle_, aero_);
+      else
+        return observe(vehicle_.time(), vehicle_, aero_), true;
+    };
+    if (!keep_going()) return false;
     for (std::int64_t n = 1; n <= steps; ++n) {
       if constexpr (detail::has_synchronize<Aero>::value) {
         const auto& s = vehicle_.state();
@@ -73,8 +82,9 @@ public:
       for (std::int64_t k = 0; k < substeps; ++k) vehicle_.step(p_.vehicle_dt, aero_);
       if (!std::isfinite(vehicle_.state().Y) || !std::isfinite(vehicle_.state().psi))
         throw Error(fmt::format("run: the vehicle state is not finite at t = {} s (coupling step {})", vehicle_.time(), n));
-      if (n % per_output == 0 || n == steps) observe(vehicle_.time(), vehicle_, aero_);
+      if ((n % per_output == 0 || n == steps) && !keep_going()) return false;
     }
+    return true;
   }
 
   const Vehicle& vehicle() const { return vehicle_; }

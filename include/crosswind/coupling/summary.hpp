@@ -18,6 +18,7 @@ struct Extreme {
 struct RunSummary {
   Extreme max_abs_Y, max_psi, min_psi, peak_Fw, peak_Mw, trough_Mw;
   double driver_start = -1.0; ///< time the driver first acted [s]; < 0 if it never did
+  double spin_out = -1.0;     ///< time the run stopped because the truck spun out [s]; < 0 if it did not
 
   void add(double t, double Y, double psi, double Fw, double Mw) {
     keep_if(max_abs_Y, t, std::abs(Y), std::abs(Y) > max_abs_Y.value);

@@ -136,6 +136,7 @@ ratio_inverse = {}      # n [-]
 inertia = {}            # I [N m s^2/rad]
 damping = {}            # C [N m s/rad]
 stiffness = {}          # K_st [N m/rad]
+lock = {}               # end stop of the front wheels [rad] (not in the paper)
 
 [driver]
 model = "{}"                 # "yoshimoto" | "none" (steering wheel held)
@@ -145,7 +146,7 @@ H_unit = "N/m"               # how Table 1's H = 3.9 is read: "N/m" (literal), "
 reaction_interval = {}  # T_r [s]
 threshold = {}          # |eps| that wakes the driver [m]
 )",
-                   real(s.wheel_radius), real(s.ratio_inverse), real(s.inertia), real(s.damping), real(s.stiffness), d.driver_model, real(dr.preview_time), real(dr.gain), real(dr.reaction_interval), real(dr.threshold));
+                   real(s.wheel_radius), real(s.ratio_inverse), real(s.inertia), real(s.damping), real(s.stiffness), real(s.lock), d.driver_model, real(dr.preview_time), real(dr.gain), real(dr.reaction_interval), real(dr.threshold));
   t += fmt::format(R"(
 [tire]
 model = "{}"                 # "magic_formula" | "linear" | "table"
@@ -239,6 +240,7 @@ inline TruckGustCase read_truck_gust_case(const io::CaseConfig& c) {
   s.inertia = c.number("steering.inertia");
   s.damping = c.number("steering.damping");
   s.stiffness = c.number("steering.stiffness");
+  s.lock = c.number("steering.lock");
   s.validate();
 
   k.driver_model = c.string("driver.model");

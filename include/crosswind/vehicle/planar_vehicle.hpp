@@ -84,7 +84,7 @@ public:
     VehicleEvaluation e1 = evaluate(state_, t, aero);
     driver_.synchronize(driver_input(t, state_, e1.rate));
     // F_d enters only d²A/dt², so k1 needs just that one component redone after sampling.
-    e1.rate.dA = wheel_rate(state_, e1.front_torque);
+    e1.rate.dA = wheel_rate(state_, e1.delta, e1.front_torque);
     const VehicleState& k1 = e1.rate;
     const VehicleState k2 = evaluate(axpy(state_, 0.5 * dt, k1), t + 0.5 * dt, aero).rate;
     const VehicleState k3 = evaluate(axpy(state_, 0.5 * dt, k2), t + 0.5 * dt, aero).rate;
@@ -164,7 +164,7 @@ public:
     e.rate.V = -s.U * s.r + (sum_fy + Fw) / p_.mass;   // eq 6
     e.rate.r = (yaw + e.aero.Mw) / p_.yaw_inertia;     // eq 7
     e.rate.A = driver_.holds_wheel() ? 0.0 : s.dA;
-    e.rate.dA = wheel_rate(s, e.front_torque);         // eq 9
+    e.rate.dA = wheel_rate(s, e.delta, e.front_torque);  // eq 9
     return e;
   }
 
@@ -189,9 +189,9 @@ public:
   const std::array<double, 3>& static_loads() const { return axle_static_; }
 
 private:
-  double wheel_rate(const VehicleState& s, double front_torque) const {
+  double wheel_rate(const VehicleState& s, double delta, double front_torque) const {
     if (driver_.holds_wheel()) return 0.0;
-    return steering_.wheel_acceleration(s.A, s.dA, driver_.steering_force(), front_torque);
+    return steering_.wheel_acceleration(s.A, s.dA, driver_.steering_force(), delta, front_torque);
   }
   double side_y(int axle, int side) const { return side == 0 ? half_track_[axle] : -half_track_[axle]; }
 

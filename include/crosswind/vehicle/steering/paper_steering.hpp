@@ -15,6 +15,7 @@ struct PaperSteeringParams {
   double inertia = 57.0;        ///< equivalent inertia I [N m s^2/rad]
   double damping = 4.2e3;       ///< equivalent damping C [N m s/rad]
   double stiffness = 9.7e4;     ///< equivalent elastic coefficient K_st [N m/rad]
+  double lock = 0.7;            ///< end stop of the front wheels, |δ| <= lock [rad] (not in the paper; ~40°)
 
   void validate() const {
     CROSSWIND_REQUIRE(wheel_radius > 0.0, "steering.wheel_radius must be positive, got {} m", wheel_radius);
@@ -22,11 +23,18 @@ struct PaperSteeringParams {
     CROSSWIND_REQUIRE(inertia > 0.0, "steering.inertia must be positive, got {}", inertia);
     CROSSWIND_REQUIRE(damping >= 0.0, "steering.damping must be >= 0, got {}", damping);
     CROSSWIND_REQUIRE(stiffness > 0.0, "steering.stiffness must be positive, got {}", stiffness);
+    CROSSWIND_REQUIRE(lock > 0.0, "steering.lock must be positive, got {} rad", lock);
   }
 };
 
 /// \brief Eq 9: n I A'' + n C A' + K_st (n A − δ) = F_d r / n, with eq 10:
-/// δ = 2 T_SA / K_st + n A, where 2 T_SA is the summed aligning torque of the front tires.
+/// δ = 2 T_SA / K_st + n A, where 2 T_SA is the summed aligning torque of the front tires,
+/// and end stops at |δ| = lock.
+///
+/// Away from the stops K_st (n A − δ) = −T, and the column transmits the aligning torque
+/// to the steering wheel. On a stop the wheels rest against it and the column's twist
+/// K_st (n A − δ) holds the steering wheel: without stops a driver force larger than the
+/// (saturating) aligning torque would wind the steering wheel up without bound.
 class PaperSteering {
 public:
   static constexpr const char* name = "paper";
@@ -34,15 +42,20 @@ public:
   PaperSteering() = default;
   explicit PaperSteering(const PaperSteeringParams& p) : p_(p) { p_.validate(); }
 
-  /// Eq 10: δ = n A + T/K_st, with T the summed aligning torque of the front tires.
+  /// Eq 10 within the end stops: δ = clamp(n A + T/K_st, ±lock).
   double wheel_angle(double A, double front_torque) const {
-    return p_.ratio_inverse * A + front_torque / p_.stiffness;
+    const double free = p_.ratio_inverse * A + front_torque / p_.stiffness;
+    return free > p_.lock ? p_.lock : (free < -p_.lock ? -p_.lock : free);
   }
 
-  /// Eq 9 solved for d²A/dt²; K_st (n A − δ) = −T by eq 10.
-  double wheel_acceleration(double /*A*/, double dA, double Fd, double front_torque) const {
+  /// Eq 9 solved for d²A/dt², at the front-wheel angle δ of wheel_angle() and the front
+  /// aligning torque T there. Off the stops the column's twist is −T exactly (eq 10), which
+  /// keeps the solve's round-off in δ from being multiplied by K_st.
+  double wheel_acceleration(double A, double dA, double Fd, double delta, double front_torque) const {
     const double n = p_.ratio_inverse;
-    return (Fd * p_.wheel_radius / n + front_torque - n * p_.damping * dA) / (n * p_.inertia);
+    const bool on_stop = delta >= p_.lock || delta <= -p_.lock;
+    const double column = on_stop ? p_.stiffness * (n * A - delta) : -front_torque;
+    return (Fd * p_.wheel_radius / n - column - n * p_.damping * dA) / (n * p_.inertia);
   }
 
   const PaperSteeringParams& params() const { return p_; }

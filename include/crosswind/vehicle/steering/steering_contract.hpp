@@ -9,8 +9,9 @@
 ///    torque T of the two front tires [N m] (eq 10: δ = n A + T/K_st). T depends on δ
 ///    through the front slip angles, so the vehicle solves δ = wheel_angle(A, T(δ)) as an
 ///    implicit equation at every evaluation; it is never lagged.
-///  - `double S::wheel_acceleration(double A, double dA, double Fd, double front_torque) const`
-///    returns d²A/dt² [rad/s²] (eq 9, with K_st (nA − δ) = −T from eq 10).
+///  - `double S::wheel_acceleration(double A, double dA, double Fd, double delta, double T) const`
+///    returns d²A/dt² [rad/s²] for the front-wheel angle δ that solves the relation above
+///    and the front aligning torque T at that δ (eq 9).
 ///  - `static constexpr const char* name`.
 
 #include <type_traits>
@@ -27,7 +28,7 @@ struct has_wheel_angle<S, std::void_t<decltype(std::declval<const S&>().wheel_an
 template <class S, class = void>
 struct has_wheel_acceleration : std::false_type {};
 template <class S>
-struct has_wheel_acceleration<S, std::void_t<decltype(std::declval<const S&>().wheel_acceleration(0.0, 0.0, 0.0, 0.0))>>
+struct has_wheel_acceleration<S, std::void_t<decltype(std::declval<const S&>().wheel_acceleration(0.0, 0.0, 0.0, 0.0, 0.0))>>
     : std::true_type {};
 template <class S, class = void>
 struct has_name : std::false_type {};
@@ -44,7 +45,7 @@ constexpr void check_valid_steering_system() {
   static_assert(detail::has_wheel_angle<S>::value,
                 "steering system must provide double wheel_angle(double A, double front_torque) const");
   static_assert(detail::has_wheel_acceleration<S>::value,
-                "steering system must provide double wheel_acceleration(double A, double dA, double Fd, double T) const");
+                "steering system must provide double wheel_acceleration(double A, double dA, double Fd, double delta, double T) const");
   static_assert(detail::has_name<S>::value, "steering system must provide static constexpr const char* name");
 }
 
