@@ -68,7 +68,7 @@ void BM_Rk4Step(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   state.counters["steps/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["run_20s_s"] =
-      benchmark::Counter(400000.0 * static_cast<double>(state.iterations()),
+      benchmark::Counter(static_cast<double>(state.iterations()) / 400000.0,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 

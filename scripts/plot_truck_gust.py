@@ -1,7 +1,9 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots of a truck_gust run, shaped like the paper's figures.
 
-    python3 scripts/plot_truck_gust.py [OUT_DIR]     (default out/truck_gust)
+    scripts/plot_truck_gust.py [OUT_DIR]     (default out/truck_gust)
+
+Runs with Debian's /usr/bin/python3, where scripts/setup.sh installed python3-matplotlib.
 
 Reads OUT_DIR/<variant>.csv for every variant present and writes, in OUT_DIR:
   fig03_crosswind.png   crosswind at the centre of gravity versus time (paper Fig 3)

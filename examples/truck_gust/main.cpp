@@ -30,9 +30,10 @@ using cw::coupling::TruckGustCase;
 namespace {
 
 const char* usage =
-    "usage: truck_gust [CASE.toml] [--variants LIST] [--set key=value]... [--preset NAME] [--out DIR]\n"
+    "usage: truck_gust [CASE.toml] [--variants LIST] [--set key=value]... [--preset NAME] [--out DIR] [--print-case]\n"
     "  variants: quasi-steady, quasi-steady-fixed, strip, replay (coupled, one-way: with the LES)\n"
-    "  presets:  default, smoke (6 s, for tests), paper\n";
+    "  presets:  default, smoke (6 s, for tests), paper\n"
+    "  --print-case prints the whole configuration (every key) and exits\n";
 
 // Presets change the run, never the physics; the LES grids join them with the flow solver.
 std::string preset_toml(const std::string& name) {
@@ -47,6 +48,7 @@ struct Options {
   std::vector<std::string> sets;
   std::string preset = "default";
   std::string out = "out/truck_gust";
+  bool print_case = false;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -81,6 +83,8 @@ Options parse(int argc, char** argv) {
       o.preset = value();
     } else if (a == "--out") {
       o.out = value();
+    } else if (a == "--print-case") {
+      o.print_case = true;
     } else if (!a.empty() && a[0] == '-') {
       throw cw::Error(fmt::format("unknown option '{}'\n{}", a, usage));
     } else {
@@ -191,6 +195,10 @@ int main(int argc, char** argv) {
     if (!o.case_file.empty()) config.merge_file(o.case_file);
     for (const auto& s : o.sets) config.set(s);
     const TruckGustCase k = cw::coupling::read_truck_gust_case(config);
+    if (o.print_case) {
+      fmt::print("{}\n", config.dump());
+      return 0;
+    }
 
     std::filesystem::create_directories(o.out);
     std::ofstream(o.out + "/case.toml") << config.dump();

@@ -41,7 +41,7 @@ namespace crosswind::aero {
 struct StripParams {
   double x_nose = 5.0;   ///< body x of the nose, + ahead of the CG [m] (aero.strip.x_nose)
   double x_tail = -7.0;  ///< body x of the tail, − behind the CG [m] (aero.strip.x_tail)
-  int slices = 120;      ///< number N of slices of equal length [-] (aero.strip.slices)
+  int slices = 48;       ///< number N of slices of equal length [-] (aero.strip.slices)
   /// CSV file of a tabulated side-force density; empty: the default linear density
   /// (aero.strip.distribution)
   std::string distribution_file;

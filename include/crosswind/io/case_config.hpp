@@ -121,11 +121,12 @@ public:
     return base_dir_ + "/" + p;
   }
 
-  /// The whole configuration as TOML (written next to the outputs for reproducibility).
+  /// The whole configuration as TOML (written next to the outputs for reproducibility),
+  /// numbers in their shortest exact form.
   std::string dump() const {
-    std::ostringstream out;
-    out << table_;
-    return out.str();
+    std::string out;
+    dump_table(table_, "", out);
+    return out;
   }
   const std::vector<std::string>& sources() const { return sources_; }
   const std::string& base_dir() const { return base_dir_; }
@@ -138,6 +139,35 @@ private:
       const auto& where = e.source().begin;
       throw Error(fmt::format("{}:{}:{}: {}", origin, where.line, where.column, e.description()));
     }
+  }
+
+  static std::string value_text(const toml::node& n) {
+    if (n.is_floating_point()) {
+      std::string t = fmt::format("{}", *n.value<double>());
+      if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+      return t;
+    }
+    if (n.is_integer()) return fmt::format("{}", *n.value<int64_t>());
+    if (n.is_boolean()) return *n.value<bool>() ? "true" : "false";
+    if (n.is_string()) {
+      std::ostringstream s;
+      s << *n.as_string();
+      return s.str();
+    }
+    if (const toml::array* a = n.as_array()) {
+      std::string t = "[";
+      for (std::size_t i = 0; i < a->size(); ++i) t += (i ? ", " : "") + value_text(*a->get(i));
+      return t + "]";
+    }
+    return "\"\""; // dates and times: not used in case files
+  }
+
+  static void dump_table(const toml::table& t, const std::string& name, std::string& out) {
+    if (!name.empty()) out += fmt::format("\n[{}]\n", name);
+    for (const auto& [k, v] : t)
+      if (!v.is_table()) out += fmt::format("{} = {}\n", k.str(), value_text(v));
+    for (const auto& [k, v] : t)
+      if (v.is_table()) dump_table(*v.as_table(), name.empty() ? std::string(k.str()) : name + "." + std::string(k.str()), out);
   }
 
   static std::string kind(const toml::node& n) {

@@ -1,0 +1,1 @@
+crosswind_add_test(test_io SOURCES test_case_config.cpp test_csv.cpp test_truck_gust_case.cpp LABELS unit)

@@ -1,0 +1,87 @@
+#include <crosswind/io/case_config.hpp>
+
+#include <cstdio>
+#include <functional>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+using crosswind::io::CaseConfig;
+
+namespace {
+const char* schema = R"([run]
+duration = 20.0
+steps = 10
+name = "a"
+flags = [1.0, 2.0]
+[run.inner]
+on = true
+)";
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const crosswind::Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+} // namespace
+
+TEST(CaseConfig, LayersOverrideTheDefault) {
+  CaseConfig c(schema);
+  c.merge_text("[run]\nduration = 5\n", "preset");
+  c.set("run.name=b");
+  c.set("run.inner.on=false");
+  c.set("run.flags=[3, 4, 5]");
+  EXPECT_EQ(c.number("run.duration"), 5.0);
+  EXPECT_EQ(c.string("run.name"), "b");
+  EXPECT_FALSE(c.boolean("run.inner.on"));
+  EXPECT_EQ(c.numbers("run.flags").size(), 3u);
+  EXPECT_EQ(c.integer("run.steps"), 10);
+}
+
+TEST(CaseConfig, UnknownKeyNamesTheKeyAndTheFile) {
+  CaseConfig c(schema);
+  const std::string path = write_temp("crosswind_unknown.toml", "[run]\ndurration = 3.0\n");
+  const std::string what = message_of([&] { c.merge_file(path); });
+  EXPECT_NE(what.find("unknown case key 'run.durration'"), std::string::npos) << what;
+  EXPECT_NE(what.find(path), std::string::npos) << what;
+  EXPECT_NE(message_of([&] { c.set("run.inner.off=1"); }).find("'run.inner.off'"), std::string::npos);
+}
+
+TEST(CaseConfig, WrongKindsAreRejected) {
+  CaseConfig c(schema);
+  EXPECT_NE(message_of([&] { c.set("run.duration=\"long\""); }).find("run.duration"), std::string::npos);
+  EXPECT_NE(message_of([&] { c.set("run.steps=2.5"); }).find("must be an integer"), std::string::npos);
+  EXPECT_NE(message_of([&] { c.set("run=3"); }).find("is a table"), std::string::npos);
+  EXPECT_NE(message_of([&] { c.set("nonsense"); }).find("key=value"), std::string::npos);
+}
+
+TEST(CaseConfig, SyntaxErrorNamesFileLineAndColumn) {
+  CaseConfig c(schema);
+  const std::string path = write_temp("crosswind_syntax.toml", "[run]\nduration = = 3\n");
+  const std::string what = message_of([&] { c.merge_file(path); });
+  EXPECT_NE(what.find(path + ":2:"), std::string::npos) << what;
+  EXPECT_NE(message_of([&] { c.merge_file("/nonexistent/case.toml"); }).find("/nonexistent/case.toml"),
+            std::string::npos);
+}
+
+TEST(CaseConfig, DumpReadsBackToTheSameValues) {
+  CaseConfig c(schema);
+  c.set("run.duration=0.1");
+  c.set("run.name=\"with \\\"quotes\\\"\"");
+  const std::string path = write_temp("crosswind_dump.toml", c.dump());
+  CaseConfig d(schema);
+  d.merge_file(path);
+  EXPECT_EQ(d.number("run.duration"), 0.1);  // shortest exact form: no digits lost
+  EXPECT_EQ(d.string("run.name"), "with \"quotes\"");
+  EXPECT_EQ(d.dump(), c.dump());
+}
