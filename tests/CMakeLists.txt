@@ -4,13 +4,17 @@ include(GoogleTest)
 add_library(crosswind_test_main STATIC support/test_main.cpp)
 target_link_libraries(crosswind_test_main PUBLIC crosswind::crosswind GTest::gtest crosswind_warnings)
 target_compile_definitions(crosswind_test_main PUBLIC
-  CROSSWIND_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  CROSSWIND_TEST_SHARED_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  CROSSWIND_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
-# crosswind_add_test(NAME SOURCES a.cpp b.cpp LABELS unit verification)
-# One executable per call; each GoogleTest case becomes a CTest test with the labels.
+# crosswind_add_test(NAME SOURCES a.cpp b.cpp LABELS unit)
+# One executable per call, one label per executable (unit, verification, ...); each
+# GoogleTest case becomes a CTest test carrying the label.
 function(crosswind_add_test name)
   cmake_parse_arguments(arg "" "" "SOURCES;LABELS" ${ARGN})
+  list(LENGTH arg_LABELS n_labels)
+  if(NOT n_labels EQUAL 1)
+    message(FATAL_ERROR "crosswind_add_test(${name}): give exactly one label (got '${arg_LABELS}')")
+  endif()
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE crosswind_test_main)
   gtest_discover_tests(${name} PROPERTIES LABELS "${arg_LABELS}" DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,17 @@
+#pragma once
+/// \file crosswind.hpp
+/// \brief Everything in crosswind. Including single headers is cheaper; see README.
+
+#include <crosswind/aero.hpp>
+#include <crosswind/config.hpp>
+#include <crosswind/core/error.hpp>
+#include <crosswind/core/exchange.hpp>
+#include <crosswind/core/kokkos_compat.hpp>
+#include <crosswind/core/log.hpp>
+#include <crosswind/coupling/run.hpp>
+#include <crosswind/coupling/summary.hpp>
+#include <crosswind/coupling/truck_gust_case.hpp>
+#include <crosswind/io/case_config.hpp>
+#include <crosswind/io/csv.hpp>
+#include <crosswind/vehicle.hpp>
+#include <crosswind/wind/crosswind_band.hpp>
