@@ -1,5 +1,6 @@
 // bench_vehicle: RK4 steps per second of the planar truck for each tire model, with the
-// Yoshimoto driver and quasi-steady aerodynamics, driving through the paper's gust.
+// Yoshimoto driver and quasi-steady aerodynamics, driving through the paper's gust with
+// the parameters of the truck gust case's embedded default.
 // The target is the 400 000 steps of a 20 s run (dt = 5e-5 s) in under 0.1 s on one core,
 // i.e. 4e6 steps/s; the counter run_20s_s reads the time a whole run would take.
 #include <array>
@@ -10,6 +11,7 @@
 
 #include <crosswind/aero.hpp>
 #include <crosswind/config.hpp>
+#include <crosswind/coupling/truck_gust_case.hpp>
 #include <crosswind/vehicle/driver/yoshimoto.hpp>
 #include <crosswind/vehicle/planar_vehicle.hpp>
 #include <crosswind/vehicle/steering/paper_steering.hpp>
@@ -31,29 +33,33 @@ tire::Table make<tire::Table>() {
   return tire::Table::from_csv(std::string(CROSSWIND_DATA_DIR) + "/tires/truck_tire_315_80R22.5_table.csv");
 }
 
+const cw::coupling::TruckGustCase& paper_case() {
+  static const cw::coupling::TruckGustCase k =
+      cw::coupling::read_truck_gust_case(cw::io::CaseConfig(cw::coupling::default_truck_gust_toml()));
+  return k;
+}
+
 template <class Aero>
-Aero make_aero(const cw::wind::CrosswindBand& band);
+Aero make_aero();
 template <>
-cw::aero::QuasiSteady make_aero<cw::aero::QuasiSteady>(const cw::wind::CrosswindBand& band) {
-  return cw::aero::QuasiSteady(cw::aero::QuasiSteadyParams{}, band);
+cw::aero::QuasiSteady make_aero<cw::aero::QuasiSteady>() {
+  return cw::aero::QuasiSteady(paper_case().aero, cw::wind::CrosswindBand(paper_case().gust));
 }
 template <>
-cw::aero::StripTheory make_aero<cw::aero::StripTheory>(const cw::wind::CrosswindBand& band) {
-  cw::aero::StripParams sp;
-  sp.x_nose = 4.2;
-  sp.x_tail = -7.8;
-  return cw::aero::StripTheory(cw::aero::QuasiSteadyParams{}, band, sp);
+cw::aero::StripTheory make_aero<cw::aero::StripTheory>() {
+  return cw::aero::StripTheory(paper_case().aero, cw::wind::CrosswindBand(paper_case().gust), paper_case().strip);
 }
 
 template <class Tire, class Aero>
 void BM_Rk4Step(benchmark::State& state) {
   using Vehicle = cw::vehicle::PlanarVehicle<Tire, cw::vehicle::driver::Yoshimoto, cw::vehicle::steering::PaperSteering>;
   const Tire t = make<Tire>();
-  const Aero aero = make_aero<Aero>(cw::wind::CrosswindBand{});
-  const double dt = 5.0e-5;
+  const Aero aero = make_aero<Aero>();
+  const auto& k = paper_case();
+  const double dt = k.run.vehicle_dt;
   auto fresh = [&] {
-    return Vehicle(cw::vehicle::TruckParams{}, {t, t, t}, cw::vehicle::driver::Yoshimoto{},
-                   cw::vehicle::steering::PaperSteering{}, cw::vehicle::VehicleState{});
+    return Vehicle(k.vehicle, {t, t, t}, cw::vehicle::driver::Yoshimoto(k.driver),
+                   cw::vehicle::steering::PaperSteering(k.steering), k.initial);
   };
   Vehicle truck = fresh();
   for (auto _ : state) {

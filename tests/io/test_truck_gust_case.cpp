@@ -17,7 +17,8 @@ TEST(TruckGustCase, DefaultIsThePapersCase) {
   EXPECT_EQ(k.gust.peak_speed, 25.1);
   EXPECT_EQ(k.run.vehicle_dt, 5.0e-5);
   EXPECT_EQ(k.steering.stiffness, 9.7e4);
-  EXPECT_EQ(k.driver.gain, 3.9);
+  EXPECT_EQ(k.driver_H_unit, "N/cm");
+  EXPECT_DOUBLE_EQ(k.driver.gain, 390.0);  // 3.9 N/cm
   EXPECT_EQ(k.body.length, 12.0);
   EXPECT_DOUBLE_EQ(k.x_nose() - k.x_tail(), 12.0);
 }

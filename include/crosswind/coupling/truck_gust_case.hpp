@@ -40,7 +40,11 @@ struct TruckGustCase {
   BodyOutline body;
   vehicle::steering::PaperSteeringParams steering;
   std::string driver_model = "yoshimoto";
-  vehicle::driver::YoshimotoParams driver;
+  /// How Table 1's H is read (docs/theory.md, "The unit of H"): the literal "N/m" leaves
+  /// the front wheels castoring and the truck spins out in every variant; "N/cm" gives the
+  /// driver a human rim force at the 0.5 m threshold and authority over the wheels.
+  std::string driver_H_unit = "N/cm";
+  vehicle::driver::YoshimotoParams driver;  ///< gain in N/m after reading the unit
   std::string tire_model = "magic_formula";
   std::string pac2002_file;  ///< empty: the embedded PAC2002 set
   std::string table_file;    ///< empty: the shipped table
@@ -142,11 +146,11 @@ lock = {}               # end stop of the front wheels [rad] (not in the paper)
 model = "{}"                 # "yoshimoto" | "none" (steering wheel held)
 preview_time = {}       # tau [s]
 H = {}                  # gain, in the unit H_unit
-H_unit = "N/m"               # how Table 1's H = 3.9 is read: "N/m" (literal), "N/cm", "N/mm"
+H_unit = "{}"              # how Table 1's H = 3.9 is read: "N/m" (literal), "N/cm", "N/mm"
 reaction_interval = {}  # T_r [s]
 threshold = {}          # |eps| that wakes the driver [m]
 )",
-                   real(s.wheel_radius), real(s.ratio_inverse), real(s.inertia), real(s.damping), real(s.stiffness), real(s.lock), d.driver_model, real(dr.preview_time), real(dr.gain), real(dr.reaction_interval), real(dr.threshold));
+                   real(s.wheel_radius), real(s.ratio_inverse), real(s.inertia), real(s.damping), real(s.stiffness), real(s.lock), d.driver_model, real(dr.preview_time), real(dr.gain), d.driver_H_unit, real(dr.reaction_interval), real(dr.threshold));
   t += fmt::format(R"(
 [tire]
 model = "{}"                 # "magic_formula" | "linear" | "table"
@@ -248,7 +252,7 @@ inline TruckGustCase read_truck_gust_case(const io::CaseConfig& c) {
                     "driver.model must be \"yoshimoto\" or \"none\", got \"{}\"", k.driver_model);
   auto& d = k.driver;
   d.preview_time = c.number("driver.preview_time");
-  const std::string unit = c.string("driver.H_unit");
+  const std::string unit = k.driver_H_unit = c.string("driver.H_unit");
   const double per_metre = unit == "N/m" ? 1.0 : unit == "N/cm" ? 100.0 : unit == "N/mm" ? 1000.0 : -1.0;
   CROSSWIND_REQUIRE(per_metre > 0.0, "driver.H_unit must be \"N/m\", \"N/cm\" or \"N/mm\", got \"{}\"", unit);
   d.gain = c.number("driver.H") * per_metre;

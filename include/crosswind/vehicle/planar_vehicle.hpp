@@ -132,7 +132,7 @@ public:
       pass = tire_pass(s, theta, Fw, ay, delta, e);
       return pass;
     };
-    detail::Broyden2 solver({ay_guess_ / kAyScale, delta_guess_ / kDeltaScale});
+    detail::Broyden2 solver({ay_guess_ / kAyScale, delta_guess_ / kDeltaScale}, jacobian_guess_);
     bool converged = false;
     for (int n = 1; n <= 25; ++n) {
       at(solver.x[0] * kAyScale, solver.x[1] * kDeltaScale);
@@ -151,9 +151,11 @@ public:
       at(ay, delta_for(ay));
       e.load_iterations = -1;  // marks the fallback
     }
-    // Warm starts only: the converged answer does not depend on them.
+    // Warm starts only: the converged answer does not depend on them. The Jacobian estimate
+    // changes slowly from one stage to the next, so the next solve starts near Newton.
     ay_guess_ = e.ay;
     delta_guess_ = e.delta;
+    jacobian_guess_ = converged ? solver.J : detail::Broyden2::identity_step();
     const double sum_fx = pass.sum_fx, sum_fy = pass.sum_fy, yaw = pass.yaw;
 
     const double cpsi = std::cos(s.psi), spsi = std::sin(s.psi);
@@ -254,6 +256,7 @@ private:
   std::array<double, 3> half_track_{};
   mutable double ay_guess_ = 0.0;
   mutable double delta_guess_ = 0.0;
+  mutable std::array<double, 4> jacobian_guess_ = detail::Broyden2::identity_step();
 };
 
 } // namespace crosswind::vehicle

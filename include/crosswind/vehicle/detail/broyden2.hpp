@@ -7,15 +7,20 @@
 namespace crosswind::vehicle::detail {
 
 /// Solves r(x) = 0 for x in R², where r(x) = F(x) − x for a fixed-point map F, one residual
-/// at a time: call step(r(x)) and read the next x. The Jacobian estimate starts at −I (so
-/// the first step is the fixed-point step x + r) and gets Broyden's rank-one secant update.
+/// at a time: call step(r(x)) and read the next x. The Jacobian estimate starts at the
+/// given one (−I makes the first step the fixed-point step x + r; the estimate a previous,
+/// similar solve ended with makes it nearly Newton's) and gets Broyden's rank-one secant
+/// update.
 struct Broyden2 {
   std::array<double, 2> x;
-  std::array<double, 4> J{-1.0, 0.0, 0.0, -1.0};  // row-major dr/dx estimate
+  std::array<double, 4> J;  // row-major dr/dx estimate
   std::array<double, 2> r_prev{}, dx{};
   bool has_prev = false;
 
-  explicit Broyden2(const std::array<double, 2>& x0) : x(x0) {}
+  static constexpr std::array<double, 4> identity_step() { return {-1.0, 0.0, 0.0, -1.0}; }
+
+  explicit Broyden2(const std::array<double, 2>& x0, const std::array<double, 4>& J0 = identity_step())
+      : x(x0), J(J0) {}
 
   void step(const std::array<double, 2>& r) {
     if (has_prev) {
@@ -35,7 +40,7 @@ struct Broyden2 {
       dx[0] = -(J[3] * r[0] - J[1] * r[1]) / det;
       dx[1] = -(-J[2] * r[0] + J[0] * r[1]) / det;
     } else {  // a degenerate estimate: restart from the fixed-point step
-      J = {-1.0, 0.0, 0.0, -1.0};
+      J = identity_step();
       dx = r;
     }
     r_prev = r;
