@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <report.hpp>
 
 namespace cw = crosswind;
 
@@ -38,6 +39,10 @@ TEST(BicycleModel, SteadyCorneringMatchesLinearThreeAxleModel) {
 
   // 1 %: the linear model neglects the slip angles' arctangent, the track width in the
   // slip velocities and the load transfer (each well below 0.1 % at this a_y, ~0.2 m/s^2).
+  crosswind::test::report("bicycle.yaw_rate_simulated", s.r);
+  crosswind::test::report("bicycle.yaw_rate_linear_model", Vr(1));
+  crosswind::test::report("bicycle.lateral_velocity_simulated", s.V);
+  crosswind::test::report("bicycle.lateral_velocity_linear_model", Vr(0));
   EXPECT_NEAR(s.r, Vr(1), 0.01 * std::abs(Vr(1)));
   EXPECT_NEAR(s.V, Vr(0), 0.01 * std::abs(Vr(0)));
   // And it really is steady: the transient (time constants below 1 s) has died out. What

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <report.hpp>
 
 namespace cw = crosswind;
 
@@ -39,6 +40,8 @@ TEST(DriverInVehicle, ForceIsZeroThenPiecewiseConstantWithReactionInterval) {
     }
   }
   ASSERT_TRUE(truck.driver().active()) << "the gust must wake the driver";
+  crosswind::test::report("driver.activation_time", truck.driver().activation_time());
+  crosswind::test::report("driver.force_changes_in_20s", changes);
   EXPECT_GT(changes, 5);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <report.hpp>
 
 namespace cw = crosswind;
 using cw::test::make_truck;
@@ -53,6 +54,11 @@ TYPED_TEST(Rk4Order, ErrorFallsSixteenfoldPerHalving) {
   const double e2 = distance(integrate<TypeParam>(4.0e-3, T), reference);
   const double e3 = distance(integrate<TypeParam>(2.0e-3, T), reference);
   const double order12 = std::log2(e1 / e2), order23 = std::log2(e2 / e3);
+  const std::string tire = TypeParam::name;
+  crosswind::test::report("rk4." + tire + ".error_dt_8e-3", e1);
+  crosswind::test::report("rk4." + tire + ".error_dt_2e-3", e3);
+  crosswind::test::report("rk4." + tire + ".order_8e-3_4e-3", order12);
+  crosswind::test::report("rk4." + tire + ".order_4e-3_2e-3", order23);
   // The reference is 8x finer than the finest run, so its own error is 8^4 = 4096x
   // smaller: the observed order must be 4 within 0.3 (asymptotic range check).
   EXPECT_NEAR(order12, 4.0, 0.3) << "errors " << e1 << " " << e2 << " " << e3;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <report.hpp>
 
 namespace cw = crosswind;
 
@@ -50,6 +51,10 @@ TYPED_TEST(Symmetry, WindFromEitherSideGivesMirroredTrajectories) {
   double y_max = 0.0;
   for (const auto& s : a) y_max = std::max(y_max, std::abs(s.Y));
   ASSERT_GT(y_max, 0.5);  // the gust does move the truck
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k].Y + b[k].Y));
+  crosswind::test::report(std::string("mirror.") + TypeParam::name + ".max_abs_Y", y_max);
+  crosswind::test::report(std::string("mirror.") + TypeParam::name + ".max_abs_Y_plus_mirrored_Y", worst);
   for (std::size_t k = 0; k < a.size(); ++k) {
     // Mirroring only reorders floating-point sums, so the paths agree to round-off
     // amplified over 20 s: 1e-9 of the deviation's size.
