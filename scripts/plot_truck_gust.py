@@ -37,6 +37,24 @@ def read(path):
     return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
 
 
+def two_panels(runs, top, bottom, title, path, xlim=None):
+    """Two stacked time series (column, axis label, scale) of every variant."""
+    fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for ax, (column, label, scale) in zip(axes, (top, bottom)):
+        for v, d in runs.items():
+            ax.plot(d["t"], [x * scale for x in d[column]], **STYLE[v])
+        ax.set(ylabel=label)
+        ax.grid(alpha=0.3)
+        if xlim:
+            ax.set_xlim(*xlim)
+    axes[0].set(title=title)
+    axes[1].set(xlabel="t [s]")
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "out/truck_gust"
     runs = {}
@@ -56,32 +74,12 @@ def main():
     fig.savefig(os.path.join(out, "fig03_crosswind.png"), dpi=120)
     plt.close(fig)
 
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    for v, d in runs.items():
-        a1.plot(d["t"], [x / 1e3 for x in d["Fw"]], **STYLE[v])
-        a2.plot(d["t"], [x / 1e3 for x in d["Mw"]], **STYLE[v])
-    a1.set(ylabel="Fw [kN]", title="Aerodynamic side force and yaw moment (cf. paper Fig 7)")
-    a2.set(xlabel="t [s]", ylabel="Mw [kN m]")
-    for a in (a1, a2):
-        a.grid(alpha=0.3)
-        a.set_xlim(0, 10)
-    a1.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig07_aero_loads.png"), dpi=120)
-    plt.close(fig)
-
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    for v, d in runs.items():
-        a1.plot(d["t"], d["Y"], **STYLE[v])
-        a2.plot(d["t"], [math.degrees(x) for x in d["psi"]], **STYLE[v])
-    a1.set(ylabel="Y [m]", title="Lateral deviation and yaw angle (cf. paper Fig 10)")
-    a2.set(xlabel="t [s]", ylabel="psi [deg]")
-    for a in (a1, a2):
-        a.grid(alpha=0.3)
-    a1.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig10_deviation_yaw.png"), dpi=120)
-    plt.close(fig)
+    two_panels(runs, ("Fw", "Fw [kN]", 1e-3), ("Mw", "Mw [kN m]", 1e-3),
+               "Aerodynamic side force and yaw moment (cf. paper Fig 7)",
+               os.path.join(out, "fig07_aero_loads.png"), xlim=(0, 10))
+    two_panels(runs, ("Y", "Y [m]", 1.0), ("psi", "psi [deg]", 180.0 / math.pi),
+               "Lateral deviation and yaw angle (cf. paper Fig 10)",
+               os.path.join(out, "fig10_deviation_yaw.png"))
     print(f"plot_truck_gust: wrote fig03_crosswind.png, fig07_aero_loads.png, fig10_deviation_yaw.png in {out}")
 
 

@@ -226,7 +226,7 @@ int main(int argc, char** argv) {
     }
     std::ofstream(o.out + "/summary.md") << md;
     fmt::print("\n{}\n", md);
-    cw::log::info("outputs in {}/ (plot them: python3 scripts/plot_truck_gust.py {})", o.out, o.out);
+    cw::log::info("outputs in {}/ (plot them: scripts/plot_truck_gust.py {})", o.out, o.out);
     return 0;
   } catch (const std::exception& e) {
     cw::log::error("{}", e.what());

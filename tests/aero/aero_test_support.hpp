@@ -1,48 +1,22 @@
 #pragma once
-// Helpers shared by the aero tests: error-message capture and temporary CSV files.
+// Helpers of the aero tests: a band whose plateau holds the whole body (and the shared helpers).
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <string>
+#include <test_support.hpp>
 
-#include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <crosswind/core/error.hpp>
+#include <crosswind/wind/crosswind_band.hpp>
 
 namespace crosswind::aero::test {
 
-/// The message of the crosswind::Error that f throws, or "<no error>".
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const crosswind::Error& e) {
-    return e.what();
-  }
-  return "<no error>";
+using crosswind::test::contains;
+using crosswind::test::error_of;
+using crosswind::test::TempFile;
+
+/// The paper's wind over 1 km from X = 0: a body near X = 500 m is wholly in the plateau.
+inline wind::CrosswindBand plateau_band() {
+  wind::CrosswindBandParams b;
+  b.x_start = 0.0;
+  b.width = 1000.0;
+  return wind::CrosswindBand(b);
 }
-
-/// A file in the temporary directory, unique to this process and test, removed at scope end.
-class TempFile {
-public:
-  TempFile(const std::string& tag, const std::string& contents) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = (std::filesystem::temp_directory_path() /
-             ("crosswind_aero_" + std::to_string(::getpid()) + "_" + info->name() + "_" + tag + ".csv"))
-                .string();
-    std::ofstream(path_) << contents;
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  ~TempFile() { std::remove(path_.c_str()); }
-  const std::string& path() const { return path_; }
-
-private:
-  std::string path_;
-};
-
-inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 } // namespace crosswind::aero::test

@@ -12,17 +12,12 @@ using crosswind::AeroLoads;
 using crosswind::BodyKinematics;
 using crosswind::aero::test::contains;
 using crosswind::aero::test::error_of;
+using crosswind::aero::test::plateau_band;
 using crosswind::aero::test::TempFile;
 using crosswind::wind::CrosswindBand;
 using crosswind::wind::CrosswindBandParams;
 
 namespace {
-CrosswindBand plateau_band() {
-  CrosswindBandParams b;
-  b.x_start = 0.0;
-  b.width = 1000.0;
-  return CrosswindBand(b);
-}
 BodyKinematics inside(double psi) {
   BodyKinematics k;
   k.t = 0.4;

@@ -12,17 +12,10 @@ namespace aero = crosswind::aero;
 using crosswind::BodyKinematics;
 using crosswind::aero::test::contains;
 using crosswind::aero::test::error_of;
+using crosswind::aero::test::plateau_band;
 using crosswind::wind::CrosswindBand;
 using crosswind::wind::CrosswindBandParams;
 
-namespace {
-CrosswindBand plateau_band() {
-  CrosswindBandParams b;
-  b.x_start = 0.0;
-  b.width = 1000.0;
-  return CrosswindBand(b);
-}
-} // namespace
 
 TEST(AeroQuasiSteady, Eqs11To14At45Degrees) {
   const aero::QuasiSteadyParams p;

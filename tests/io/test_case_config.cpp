@@ -1,11 +1,11 @@
 #include <crosswind/io/case_config.hpp>
 
 #include <cstdio>
-#include <functional>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <test_support.hpp>
 
 using crosswind::io::CaseConfig;
 
@@ -19,19 +19,8 @@ flags = [1.0, 2.0]
 on = true
 )";
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const crosswind::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
+  return crosswind::test::write_scratch(text, name);
 }
 } // namespace
 
@@ -51,26 +40,26 @@ TEST(CaseConfig, LayersOverrideTheDefault) {
 TEST(CaseConfig, UnknownKeyNamesTheKeyAndTheFile) {
   CaseConfig c(schema);
   const std::string path = write_temp("crosswind_unknown.toml", "[run]\ndurration = 3.0\n");
-  const std::string what = message_of([&] { c.merge_file(path); });
+  const std::string what = crosswind::test::error_of([&] { c.merge_file(path); });
   EXPECT_NE(what.find("unknown case key 'run.durration'"), std::string::npos) << what;
   EXPECT_NE(what.find(path), std::string::npos) << what;
-  EXPECT_NE(message_of([&] { c.set("run.inner.off=1"); }).find("'run.inner.off'"), std::string::npos);
+  EXPECT_NE(crosswind::test::error_of([&] { c.set("run.inner.off=1"); }).find("'run.inner.off'"), std::string::npos);
 }
 
 TEST(CaseConfig, WrongKindsAreRejected) {
   CaseConfig c(schema);
-  EXPECT_NE(message_of([&] { c.set("run.duration=\"long\""); }).find("run.duration"), std::string::npos);
-  EXPECT_NE(message_of([&] { c.set("run.steps=2.5"); }).find("must be an integer"), std::string::npos);
-  EXPECT_NE(message_of([&] { c.set("run=3"); }).find("is a table"), std::string::npos);
-  EXPECT_NE(message_of([&] { c.set("nonsense"); }).find("key=value"), std::string::npos);
+  EXPECT_NE(crosswind::test::error_of([&] { c.set("run.duration=\"long\""); }).find("run.duration"), std::string::npos);
+  EXPECT_NE(crosswind::test::error_of([&] { c.set("run.steps=2.5"); }).find("must be an integer"), std::string::npos);
+  EXPECT_NE(crosswind::test::error_of([&] { c.set("run=3"); }).find("is a table"), std::string::npos);
+  EXPECT_NE(crosswind::test::error_of([&] { c.set("nonsense"); }).find("key=value"), std::string::npos);
 }
 
 TEST(CaseConfig, SyntaxErrorNamesFileLineAndColumn) {
   CaseConfig c(schema);
   const std::string path = write_temp("crosswind_syntax.toml", "[run]\nduration = = 3\n");
-  const std::string what = message_of([&] { c.merge_file(path); });
+  const std::string what = crosswind::test::error_of([&] { c.merge_file(path); });
   EXPECT_NE(what.find(path + ":2:"), std::string::npos) << what;
-  EXPECT_NE(message_of([&] { c.merge_file("/nonexistent/case.toml"); }).find("/nonexistent/case.toml"),
+  EXPECT_NE(crosswind::test::error_of([&] { c.merge_file("/nonexistent/case.toml"); }).find("/nonexistent/case.toml"),
             std::string::npos);
 }
 

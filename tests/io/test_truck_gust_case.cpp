@@ -3,6 +3,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <test_support.hpp>
 
 using crosswind::coupling::default_truck_gust_toml;
 using crosswind::coupling::read_truck_gust_case;
@@ -36,12 +37,7 @@ TEST(TruckGustCase, BadValuesNameTheirKey) {
   auto message = [](const std::string& assignment) {
     CaseConfig c(default_truck_gust_toml());
     c.set(assignment);
-    try {
-      read_truck_gust_case(c);
-    } catch (const crosswind::Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
+    return crosswind::test::error_of([&] { read_truck_gust_case(c); });
   };
   EXPECT_NE(message("vehicle.mass=-1").find("vehicle.mass"), std::string::npos);
   EXPECT_NE(message("driver.H_unit=furlong").find("driver.H_unit"), std::string::npos);
