@@ -57,3 +57,18 @@ TEST(DriverInVehicle, FrontWheelAngleSatisfiesEq10) {
   EXPECT_NEAR(e.delta, sp.ratio_inverse * s0.A + (e.Mz[0] + e.Mz[1]) / sp.stiffness, 1e-13);
   EXPECT_NE(e.delta, sp.ratio_inverse * s0.A);  // the compliance does act
 }
+
+TEST(DriverInVehicle, EvaluatingForOutputLeavesTheTrajectoryAlone) {
+  // The implicit solve warm-starts from the previous one; an evaluation made for output
+  // must not move that start, or the output interval would change the trajectory.
+  const cw::aero::QuasiSteady aero(cw::aero::QuasiSteadyParams{}, cw::wind::CrosswindBand{});
+  auto quiet = cw::test::make_truck<cw::vehicle::tire::MagicFormula>(cw::vehicle::VehicleState{},
+                                                                     cw::vehicle::driver::Yoshimoto{});
+  auto observed = quiet;
+  for (int n = 0; n < 20000; ++n) {  // 5 s through the gust's entry
+    quiet.step(2.5e-4, aero);
+    observed.step(2.5e-4, aero);
+    if (n % 7 == 0) observed.evaluate(observed.state(), observed.time(), aero);
+  }
+  for (int i = 0; i < cw::vehicle::VehicleState::size; ++i) EXPECT_EQ(quiet.state()[i], observed.state()[i]);
+}

@@ -74,21 +74,21 @@ public:
     half_track_[0] = 0.5 * p_.track_front;
     half_track_[1] = 0.5 * p_.track_middle;
     half_track_[2] = 0.5 * p_.track_rear;
-    delta_guess_ = steering_.wheel_angle(initial.A, 0.0);
+    guess_.delta = steering_.wheel_angle(initial.A, 0.0);
   }
 
   /// One RK4 step of length dt [s]. The driver is sampled once, at the step start.
   template <class Aero>
   void step(double dt, const Aero& aero) {
     const double t = time();
-    VehicleEvaluation e1 = evaluate(state_, t, aero);
+    VehicleEvaluation e1 = solve(state_, t, aero, guess_);
     driver_.synchronize(driver_input(t, state_, e1.rate));
     // F_d enters only d²A/dt², so k1 needs just that one component redone after sampling.
     e1.rate.dA = wheel_rate(state_, e1.delta, e1.front_torque);
     const VehicleState& k1 = e1.rate;
-    const VehicleState k2 = evaluate(axpy(state_, 0.5 * dt, k1), t + 0.5 * dt, aero).rate;
-    const VehicleState k3 = evaluate(axpy(state_, 0.5 * dt, k2), t + 0.5 * dt, aero).rate;
-    const VehicleState k4 = evaluate(axpy(state_, dt, k3), t + dt, aero).rate;
+    const VehicleState k2 = solve(axpy(state_, 0.5 * dt, k1), t + 0.5 * dt, aero, guess_).rate;
+    const VehicleState k3 = solve(axpy(state_, 0.5 * dt, k2), t + 0.5 * dt, aero, guess_).rate;
+    const VehicleState k4 = solve(axpy(state_, dt, k3), t + dt, aero, guess_).rate;
     for (int i = 0; i < VehicleState::size; ++i)
       state_[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     t_ += dt;
@@ -107,67 +107,12 @@ public:
     for (std::int64_t k = 0; k < n; ++k) step(dt, aero);
   }
 
-  /// The right-hand side and everything behind it at state s and time t.
+  /// The right-hand side and everything behind it at state s and time t. Calling it (for
+  /// output, say) leaves the vehicle as it was: the trajectory never depends on it.
   template <class Aero>
   VehicleEvaluation evaluate(const VehicleState& s, double t, const Aero& aero) const {
-    VehicleEvaluation e;
-    BodyKinematics k{t, s.X, s.Y, s.psi, s.U, s.V, s.r};
-    e.aero = aero.evaluate(k);
-    const double Fw = e.aero.Fw;
-
-    // Velocity angles of the six contact points do not depend on δ or the loads.
-    std::array<double, 6> theta{};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 2; ++j)
-        theta[2 * i + j] = std::atan2(s.V + x_[i] * s.r, s.U - side_y(i, j) * s.r);
-
-    // Two implicit relations close the right-hand side: a_y (the loads depend on it, and it
-    // on the tire forces) and δ (eq 10: it depends on the front aligning torque, which
-    // depends on δ). Each pass evaluates the six tires once at (a_y, δ). Broyden's method
-    // on the two residuals updates both (its first step is the plain fixed-point step);
-    // should it not converge, a bracketed nested solve that cannot diverge takes over.
-    // Either way the forces returned belong to the converged a_y and δ.
-    Pass pass{};
-    auto at = [&](double ay, double delta) {
-      pass = tire_pass(s, theta, Fw, ay, delta, e);
-      return pass;
-    };
-    detail::Broyden2 solver({ay_guess_ / kAyScale, delta_guess_ / kDeltaScale}, jacobian_guess_);
-    bool converged = false;
-    for (int n = 1; n <= 25; ++n) {
-      at(solver.x[0] * kAyScale, solver.x[1] * kDeltaScale);
-      e.load_iterations = n;
-      if ((converged = pass.converged())) break;
-      solver.step({pass.ay_residual / kAyScale, pass.delta_residual / kDeltaScale});
-    }
-    if (!converged) {
-      const double ay0 = ay_guess_, delta0 = delta_guess_;  // not the iterate Broyden left
-      auto delta_for = [&](double ay) {
-        return detail::bracketed_root([&](double d) { return at(ay, d).delta_residual; }, delta0, 1e-3,
-                                      1e-13 * (1.0 + std::abs(delta0)), "front-wheel angle (eq 10)");
-      };
-      const double ay = detail::bracketed_root([&](double a) { return at(a, delta_for(a)).ay_residual; }, ay0, 0.1,
-                                               1e-11 * (1.0 + std::abs(ay0)), "lateral load transfer");
-      at(ay, delta_for(ay));
-      e.load_iterations = -1;  // marks the fallback
-    }
-    // Warm starts only: the converged answer does not depend on them. The Jacobian estimate
-    // changes slowly from one stage to the next, so the next solve starts near Newton.
-    ay_guess_ = e.ay;
-    delta_guess_ = e.delta;
-    jacobian_guess_ = converged ? solver.J : detail::Broyden2::identity_step();
-    const double sum_fx = pass.sum_fx, sum_fy = pass.sum_fy, yaw = pass.yaw;
-
-    const double cpsi = std::cos(s.psi), spsi = std::sin(s.psi);
-    e.rate.X = s.U * cpsi - s.V * spsi;
-    e.rate.Y = s.U * spsi + s.V * cpsi;
-    e.rate.psi = s.r;
-    e.rate.U = s.V * s.r + sum_fx / p_.mass;           // eq 5
-    e.rate.V = -s.U * s.r + (sum_fy + Fw) / p_.mass;   // eq 6
-    e.rate.r = (yaw + e.aero.Mw) / p_.yaw_inertia;     // eq 7
-    e.rate.A = driver_.holds_wheel() ? 0.0 : s.dA;
-    e.rate.dA = wheel_rate(s, e.delta, e.front_torque);  // eq 9
-    return e;
+    Guess scratch = guess_;
+    return solve(s, t, aero, scratch);
   }
 
   /// What the driver observes at state s with rate ds: Y and its two time derivatives.
@@ -196,6 +141,77 @@ private:
     return steering_.wheel_acceleration(s.A, s.dA, driver_.steering_force(), delta, front_torque);
   }
   double side_y(int axle, int side) const { return side == 0 ? half_track_[axle] : -half_track_[axle]; }
+
+  // Where the implicit solve of the next evaluation starts: the last solution and the
+  // Jacobian estimate it ended with. Warm starts change the work, not the answer.
+  struct Guess {
+    double ay = 0.0;
+    double delta = 0.0;
+    std::array<double, 4> jacobian = detail::Broyden2::identity_step();
+  };
+
+  template <class Aero>
+  VehicleEvaluation solve(const VehicleState& s, double t, const Aero& aero, Guess& g) const {
+    VehicleEvaluation e;
+    BodyKinematics k{t, s.X, s.Y, s.psi, s.U, s.V, s.r};
+    e.aero = aero.evaluate(k);
+    const double Fw = e.aero.Fw;
+
+    // Velocity angles of the six contact points do not depend on δ or the loads.
+    std::array<double, 6> theta{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 2; ++j)
+        theta[2 * i + j] = std::atan2(s.V + x_[i] * s.r, s.U - side_y(i, j) * s.r);
+
+    // Two implicit relations close the right-hand side: a_y (the loads depend on it, and it
+    // on the tire forces) and δ (eq 10: it depends on the front aligning torque, which
+    // depends on δ). Each pass evaluates the six tires once at (a_y, δ). Broyden's method
+    // on the two residuals updates both (its first step is the plain fixed-point step);
+    // should it not converge, a bracketed nested solve that cannot diverge takes over.
+    // Either way the forces returned belong to the converged a_y and δ.
+    Pass pass{};
+    auto at = [&](double ay, double delta) {
+      pass = tire_pass(s, theta, Fw, ay, delta, e);
+      return pass;
+    };
+    detail::Broyden2 solver({g.ay / kAyScale, g.delta / kDeltaScale}, g.jacobian);
+    bool converged = false;
+    for (int n = 1; n <= 25; ++n) {
+      at(solver.x[0] * kAyScale, solver.x[1] * kDeltaScale);
+      e.load_iterations = n;
+      if ((converged = pass.converged())) break;
+      solver.step({pass.ay_residual / kAyScale, pass.delta_residual / kDeltaScale});
+    }
+    if (!converged) {
+      const double ay0 = g.ay, delta0 = g.delta;  // not the iterate Broyden left
+      auto delta_for = [&](double ay) {
+        return detail::bracketed_root([&](double d) { return at(ay, d).delta_residual; }, delta0, 1e-3,
+                                      1e-13 * (1.0 + std::abs(delta0)), "front-wheel angle (eq 10)");
+      };
+      const double ay = detail::bracketed_root([&](double a) { return at(a, delta_for(a)).ay_residual; }, ay0, 0.1,
+                                               1e-11 * (1.0 + std::abs(ay0)), "lateral load transfer");
+      at(ay, delta_for(ay));
+      e.load_iterations = -1;  // marks the fallback
+    }
+    // Warm starts only: the converged answer does not depend on them. The Jacobian estimate
+    // changes slowly from one stage to the next, so the next solve starts near Newton.
+    g.ay = e.ay;
+    g.delta = e.delta;
+    g.jacobian = converged ? solver.J : detail::Broyden2::identity_step();
+    const double sum_fx = pass.sum_fx, sum_fy = pass.sum_fy, yaw = pass.yaw;
+
+    const double cpsi = std::cos(s.psi), spsi = std::sin(s.psi);
+    e.rate.X = s.U * cpsi - s.V * spsi;
+    e.rate.Y = s.U * spsi + s.V * cpsi;
+    e.rate.psi = s.r;
+    e.rate.U = s.V * s.r + sum_fx / p_.mass;           // eq 5
+    e.rate.V = -s.U * s.r + (sum_fy + Fw) / p_.mass;   // eq 6
+    e.rate.r = (yaw + e.aero.Mw) / p_.yaw_inertia;     // eq 7
+    e.rate.A = driver_.holds_wheel() ? 0.0 : s.dA;
+    e.rate.dA = wheel_rate(s, e.delta, e.front_torque);  // eq 9
+    return e;
+  }
+
 
   // Sums and residuals of one evaluation of the six tires at a given (a_y, δ).
   struct Pass {
@@ -254,9 +270,7 @@ private:
   std::array<double, 3> axle_static_{};
   std::array<double, 3> x_{};
   std::array<double, 3> half_track_{};
-  mutable double ay_guess_ = 0.0;
-  mutable double delta_guess_ = 0.0;
-  mutable std::array<double, 4> jacobian_guess_ = detail::Broyden2::identity_step();
+  Guess guess_{};
 };
 
 } // namespace crosswind::vehicle
