@@ -1,2 +1,3 @@
 add_subdirectory(truck_gust)
 add_subdirectory(tire_table)
+add_subdirectory(fit_coefficients)
