@@ -16,6 +16,7 @@ struct Broyden2 {
   std::array<double, 4> J;  // row-major dr/dx estimate
   std::array<double, 2> r_prev{}, dx{};
   bool has_prev = false;
+  int steps = 0;
 
   static constexpr std::array<double, 4> identity_step() { return {-1.0, 0.0, 0.0, -1.0}; }
 
@@ -23,6 +24,13 @@ struct Broyden2 {
       : x(x0), J(J0) {}
 
   void step(const std::array<double, 2>& r) {
+    // A residual that grows after the first step means the estimate has gone stale
+    // (the residual has a kink, as at a steering end stop): restart from the fixed-point
+    // step, which contracts there.
+    if (++steps > 1 && r[0] * r[0] + r[1] * r[1] > r_prev[0] * r_prev[0] + r_prev[1] * r_prev[1]) {
+      J = identity_step();
+      has_prev = false;
+    }
     if (has_prev) {
       const double dr0 = r[0] - r_prev[0], dr1 = r[1] - r_prev[1];
       const double q = dx[0] * dx[0] + dx[1] * dx[1];
