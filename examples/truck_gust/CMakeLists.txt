@@ -4,7 +4,17 @@ target_compile_definitions(truck_gust PRIVATE CROSSWIND_DATA_DIR="${PROJECT_SOUR
 
 add_test(NAME smoke.truck_gust
          COMMAND truck_gust --preset smoke --out "${CMAKE_CURRENT_BINARY_DIR}/smoke-out")
-set_tests_properties(smoke.truck_gust PROPERTIES LABELS smoke TIMEOUT 120)
+set_tests_properties(smoke.truck_gust PROPERTIES LABELS smoke TIMEOUT 120 FIXTURES_SETUP truck_gust_smoke)
+add_test(NAME smoke.truck_gust_outputs
+         COMMAND "${CMAKE_COMMAND}" "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-out" -DEND=6
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.cmake")
+set_tests_properties(smoke.truck_gust_outputs PROPERTIES LABELS smoke FIXTURES_REQUIRED truck_gust_smoke)
+# The case.toml a run writes is a complete case: run from it, the same summary comes out.
+add_test(NAME smoke.truck_gust_case_file_reruns
+         COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:truck_gust>" "-DFIRST=${CMAKE_CURRENT_BINARY_DIR}/smoke-out"
+                 "-DSECOND=${CMAKE_CURRENT_BINARY_DIR}/smoke-rerun" -P "${CMAKE_CURRENT_SOURCE_DIR}/check_rerun.cmake")
+set_tests_properties(smoke.truck_gust_case_file_reruns PROPERTIES LABELS smoke FIXTURES_REQUIRED truck_gust_smoke
+                     TIMEOUT 120)
 add_test(NAME smoke.truck_gust_rejects_unknown_key
          COMMAND truck_gust --preset smoke --set vehicle.mas=1 --out "${CMAKE_CURRENT_BINARY_DIR}/smoke-bad")
 set_tests_properties(smoke.truck_gust_rejects_unknown_key PROPERTIES LABELS smoke
