@@ -32,10 +32,14 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # --- Kokkos -------------------------------------------------------------------------
-if [ -n "${Kokkos_ROOT:-}" ] || [ -n "${CMAKE_PREFIX_PATH:-}" ]; then
-  log "using the Kokkos given by Kokkos_ROOT/CMAKE_PREFIX_PATH"
-  exit 0
-fi
+# A Kokkos the user points at: Kokkos_ROOT, or an entry of CMAKE_PREFIX_PATH, that holds a
+# KokkosConfig.cmake. (A CMAKE_PREFIX_PATH set for other packages does not count.)
+for dir in ${Kokkos_ROOT:-} $(printf '%s' "${CMAKE_PREFIX_PATH:-}" | tr ':;' '  '); do
+  if compgen -G "$dir/lib*/cmake/Kokkos/KokkosConfig.cmake" > /dev/null || [ -f "$dir/KokkosConfig.cmake" ]; then
+    log "using the Kokkos in $dir"
+    exit 0
+  fi
+done
 if [ -f "$prefix/lib/cmake/Kokkos/KokkosConfig.cmake" ] || [ -f "$prefix/lib64/cmake/Kokkos/KokkosConfig.cmake" ]; then
   log "Kokkos already built in $prefix"
   exit 0
