@@ -11,7 +11,11 @@
 #include <crosswind/coupling/run.hpp>
 #include <crosswind/coupling/summary.hpp>
 #include <crosswind/coupling/truck_gust_case.hpp>
+#include <crosswind/flow/convection.hpp>
+#include <crosswind/flow/sgs.hpp>
+#include <crosswind/grid.hpp>
 #include <crosswind/io/case_config.hpp>
 #include <crosswind/io/csv.hpp>
+#include <crosswind/poisson.hpp>
 #include <crosswind/vehicle.hpp>
 #include <crosswind/wind/crosswind_band.hpp>

@@ -68,3 +68,9 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/include/crosswind/aero/aero_contract.hpp")
     SOURCE compile_fail/aero_provider_without_evaluate.cpp
     EXPECT_REGEX "${static_assert_failed}[^\n]*evaluate")
 endif()
+crosswind_add_compile_fail_test(compile_fail.convection_scheme_without_face_value
+  SOURCE compile_fail/convection_scheme_without_face_value.cpp
+  EXPECT_REGEX "${static_assert_failed}[^\n]*face_value")
+crosswind_add_compile_fail_test(compile_fail.sgs_model_without_nu_t
+  SOURCE compile_fail/sgs_model_without_nu_t.cpp
+  EXPECT_REGEX "${static_assert_failed}[^\n]*nu_t")

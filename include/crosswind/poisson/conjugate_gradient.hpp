@@ -1,0 +1,174 @@
+#pragma once
+/// \file conjugate_gradient.hpp
+/// \brief The pressure Poisson solve: conjugate gradients preconditioned by one multigrid
+/// V-cycle per iteration.
+///
+/// Solves L phi = f (poisson_operator.hpp) in the volume-weighted inner product
+/// <a, b> = sum V a b, in which -L is symmetric positive (semi-)definite. The iteration,
+/// from the caller's phi (warm start):
+///
+///   r = f' - L phi,  z = V r,  p = z
+///   repeat:  q = L p,  alpha = <r, z> / <p, q>,  phi += alpha p,  r -= alpha q
+///            stop when ||r|| <= tol ||f'||
+///            z = V r,  beta = -alpha <z, q> / <r, z>_old,  p = z + beta p
+///
+/// beta is the Polak-Ribière form <z_new, r_new - r_old> / <z_old, r_old> (with
+/// r_new - r_old = -alpha q), which keeps the iteration robust although the V-cycle, with a
+/// trilinear prolongation and a volume-weighted restriction, is not exactly symmetric
+/// (flexible CG, Notay 2000). The signs are those of CG on -L; they carry over unchanged.
+///
+/// Singular problems (no Dirichlet face): f' is f less its volume-weighted mean (the
+/// compatible part of f), every z is made mean-free, and the solution's mean is set to 0
+/// on return. Otherwise f' = f.
+
+#include <cmath>
+
+#include <Kokkos_Core.hpp>
+
+#include <crosswind/core/error.hpp>
+#include <crosswind/grid/rectilinear_grid.hpp>
+#include <crosswind/grid/staggered_fields.hpp>
+#include <crosswind/poisson/multigrid.hpp>
+#include <crosswind/poisson/poisson_operator.hpp>
+
+namespace crosswind::poisson {
+
+/// Outcome of an iterative solve.
+struct SolveStatus {
+  int iterations = 0;              ///< preconditioned CG iterations done
+  double relative_residual = 0.0;  ///< ||f' - L phi|| / ||f'|| at return (0 when f' = 0)
+  bool converged = false;          ///< relative_residual <= the tolerance
+};
+
+/// Parameters of the solve (no units).
+struct SolverParams {
+  double relative_tolerance = 1.0e-8;  ///< on the volume-weighted residual 2-norm (> 0)
+  int max_iterations = 200;            ///< (>= 1)
+  MultigridParams multigrid{};         ///< of the V-cycle preconditioner
+};
+
+/// \brief Multigrid-preconditioned conjugate gradients for L phi = f on one grid.
+///
+/// The constructor builds the multigrid hierarchy and allocates every work array; `solve`
+/// allocates nothing. `solve` launches its kernels on the given execution space and
+/// blocks on each reduction (two or three per iteration, one scalar each to the host).
+template <class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space>
+class ConjugateGradient {
+public:
+  using memory_space = MemorySpace;
+  using field_type = grid::Field<double, MemorySpace>;
+  using grid_type = grid::RectilinearGrid<MemorySpace>;
+
+  ConjugateGradient(const grid_type& grid, const PoissonBoundary& boundary, const SolverParams& params = {})
+      : params_(params),
+        op_(grid, boundary),
+        mg_(grid, boundary, params.multigrid),
+        r_(grid::make_field<grid::Cell>(grid, "poisson::cg_r")),
+        z_(grid::make_field<grid::Cell>(grid, "poisson::cg_z")),
+        p_(grid::make_field<grid::Cell>(grid, "poisson::cg_p")),
+        q_(grid::make_field<grid::Cell>(grid, "poisson::cg_q")) {
+    CROSSWIND_REQUIRE(params.relative_tolerance > 0.0, "poisson: relative_tolerance must be positive, got {}",
+                      params.relative_tolerance);
+    CROSSWIND_REQUIRE(params.max_iterations >= 1, "poisson: max_iterations must be >= 1, got {}", params.max_iterations);
+  }
+
+  const PoissonOperator<MemorySpace>& op() const { return op_; }
+  const MultigridPreconditioner<MemorySpace>& preconditioner() const { return mg_; }
+  const SolverParams& params() const { return params_; }
+
+  /// \brief Solves L phi = rhs; phi holds the initial guess on entry.
+  /// \param rhs interior values are read (not modified)
+  /// \param phi interior and periodic ghosts are written
+  template <class Exec>
+  SolveStatus solve(const Exec& exec, const field_type& rhs, const field_type& phi) const {
+    const bool singular = op_.singular();
+    const auto r = r_, z = z_, p = p_, q = q_;
+    const auto st = op_.stencil();
+    // r = f', ||f'||, then r = f' - L phi.
+    Kokkos::deep_copy(exec, r, rhs);
+    if (singular) op_.remove_mean(exec, r);
+    const double f_norm = op_.norm(exec, r);
+    SolveStatus status;
+    if (!(f_norm > 0.0)) {
+      Kokkos::deep_copy(exec, phi, 0.0);
+      status.converged = true;
+      return status;
+    }
+    op_.apply(exec, phi, q);
+    axpy(exec, r, -1.0, q);
+    double r_norm = op_.norm(exec, r);
+    status.relative_residual = r_norm / f_norm;
+    const double tol = params_.relative_tolerance;
+    if (status.relative_residual > tol) {
+      precondition(exec, singular);
+      Kokkos::deep_copy(exec, p, z);
+      double rz = op_.dot(exec, r, z);
+      while (status.iterations < params_.max_iterations) {
+        op_.apply(exec, p, q);
+        const double alpha = rz / op_.dot(exec, p, q);
+        update(exec, phi, p, r, q, alpha);
+        ++status.iterations;
+        r_norm = op_.norm(exec, r);
+        status.relative_residual = r_norm / f_norm;
+        if (status.relative_residual <= tol) break;
+        precondition(exec, singular);
+        double rz_new = 0.0, zq = 0.0;
+        Kokkos::parallel_reduce(
+            "crosswind::poisson::ConjugateGradient::dots", op_.interior(exec),
+            KOKKOS_LAMBDA(const int i, const int j, const int k, double& a, double& b) {
+              const double v = st.volume(i, j, k);
+              a += v * r(i, j, k) * z(i, j, k);
+              b += v * z(i, j, k) * q(i, j, k);
+            },
+            Kokkos::Sum<double>(rz_new), Kokkos::Sum<double>(zq));
+        const double beta = -alpha * zq / rz;
+        rz = rz_new;
+        Kokkos::parallel_for(
+            "crosswind::poisson::ConjugateGradient::direction", op_.interior(exec),
+            KOKKOS_LAMBDA(const int i, const int j, const int k) { p(i, j, k) = z(i, j, k) + beta * p(i, j, k); });
+      }
+    }
+    if (singular) op_.remove_mean(exec, phi);
+    op_.fill_ghosts(exec, phi);
+    status.converged = status.relative_residual <= tol;
+    return status;
+  }
+  SolveStatus solve(const field_type& rhs, const field_type& phi) const {
+    return solve(Kokkos::DefaultExecutionSpace(), rhs, phi);
+  }
+
+
+  // The members below launch kernels; they are public only because CUDA's extended lambdas
+  // may not sit in private member functions. Not part of the interface.
+  template <class Exec>
+  void precondition(const Exec& exec, bool singular) const {
+    mg_.apply(exec, r_, z_);
+    if (singular) op_.remove_mean(exec, z_);
+  }
+
+  template <class Exec>
+  void axpy(const Exec& exec, const field_type& y, double a, const field_type& x) const {
+    Kokkos::parallel_for(
+        "crosswind::poisson::ConjugateGradient::axpy", op_.interior(exec),
+        KOKKOS_LAMBDA(const int i, const int j, const int k) { y(i, j, k) += a * x(i, j, k); });
+  }
+
+  template <class Exec>
+  void update(const Exec& exec, const field_type& phi, const field_type& p, const field_type& r, const field_type& q,
+              double alpha) const {
+    Kokkos::parallel_for(
+        "crosswind::poisson::ConjugateGradient::update", op_.interior(exec),
+        KOKKOS_LAMBDA(const int i, const int j, const int k) {
+          phi(i, j, k) += alpha * p(i, j, k);
+          r(i, j, k) -= alpha * q(i, j, k);
+        });
+  }
+
+private:
+  SolverParams params_;
+  PoissonOperator<MemorySpace> op_;
+  MultigridPreconditioner<MemorySpace> mg_;
+  field_type r_, z_, p_, q_;
+};
+
+} // namespace crosswind::poisson

@@ -1,0 +1,389 @@
+#pragma once
+/// \file multigrid.hpp
+/// \brief Geometric multigrid V-cycle for the Poisson operator on a rectilinear grid, used
+/// as the preconditioner of the conjugate-gradient solve.
+///
+/// One V-cycle z = V r, from z = 0 on every level l (l = 0 the given grid):
+///  1. pre-smoothing: `pre_sweeps` Gauss-Seidel sweeps on L_l z_l = b_l. The default
+///     smoother is zebra line Gauss-Seidel: along x, then y, then z, the lines of one colour
+///     (the parity of their two other indices) are solved exactly by the Thomas algorithm,
+///     then those of the other colour; one sweep is all three directions. Line solves keep
+///     the smoother effective where stretching makes the cells locally anisotropic (a point
+///     smoother only damps errors along the axis with the smallest cells). `Smoother::point`
+///     selects red-black point Gauss-Seidel (a cell is red when i + j + k is even);
+///  2. residual r_l = b_l - L_l z_l, restricted by the volume-weighted average of the
+///     children: b_{l+1,I} = sum_{f in I} V_f r_{l,f} / V_I (so sum V b is kept, and a
+///     singular problem stays consistent on every level);
+///  3. recursion to level l + 1; on the coarsest level `coarsest_sweeps` sweeps instead;
+///  4. prolongation z_l += P z_{l+1}, P trilinear in the cell centres (tensor product of
+///     1-D linear interpolation in the real, stretched coordinates; at a Neumann face the
+///     coarse value is continued constant, at a Dirichlet face linearly to 0 on the face,
+///     across a periodic face from the periodic ghost);
+///  5. post-smoothing: `post_sweeps` sweeps in the reverse order (directions z, y, x and
+///     colours swapped), the adjoint of the pre-smoother.
+///
+/// Coarse levels. An axis is halved (coarse nodes = every other fine node, so a stretched
+/// axis coarsens into the same stretched axis) when its cell count is even and >= 4 and its
+/// smallest cell width is at most `semicoarsening_ratio` (default 1.5) times the smallest
+/// width among the axes that can still be halved (semi-coarsening). Rationale: a point
+/// smoother damps the high frequencies only along the strongly coupled axes, those with the
+/// smallest cells (the coupling goes as 1/h^2); halving exactly those axes makes the next
+/// level more isotropic, until all axes are halved together. 1.5 rather than 2: fully
+/// coarsening a level whose smallest widths differ by 1.7 keeps that anisotropy on every
+/// coarser level (measured on a truck-like grid: 0.37 per V-cycle with 1.5, 0.65 with 2).
+/// Coarse operators are rediscretised on the coarse grid with the same boundary conditions.
+
+#include <algorithm>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Kokkos_Core.hpp>
+
+#include <crosswind/core/error.hpp>
+#include <crosswind/grid/axis.hpp>
+#include <crosswind/grid/rectilinear_grid.hpp>
+#include <crosswind/poisson/poisson_operator.hpp>
+
+namespace crosswind::poisson {
+
+/// Smoother of the V-cycle.
+enum class Smoother {
+  point,  ///< red-black point Gauss-Seidel
+  line,   ///< zebra line Gauss-Seidel along x, then y, then z (one sweep = all three)
+};
+
+/// Parameters of the V-cycle (no units).
+struct MultigridParams {
+  Smoother smoother = Smoother::line;  ///< line: robust on stretched, high-aspect-ratio grids
+  int pre_sweeps = 2;                 ///< smoothing sweeps before restriction (>= 0)
+  int post_sweeps = 2;                ///< sweeps after prolongation (>= 0)
+  int coarsest_sweeps = 0;            ///< sweeps on the coarsest level; 0: 2 n_max^2 within [20, 2000]
+  int max_levels = 30;                ///< levels, the given grid included (>= 1)
+  double semicoarsening_ratio = 1.5;  ///< halve an axis whose smallest cell <= this x the smallest (>= 1)
+};
+
+/// \brief The V-cycle of the module comment as a linear operator z = V r.
+///
+/// Built once from the grid (all levels and work arrays are allocated in the
+/// constructor); `apply` launches kernels on the given execution space and blocks only on
+/// a singular coarsest level (a mean reduction there).
+template <class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space>
+class MultigridPreconditioner {
+public:
+  using memory_space = MemorySpace;
+  using field_type = grid::Field<double, MemorySpace>;
+  using grid_type = grid::RectilinearGrid<MemorySpace>;
+  using operator_type = PoissonOperator<MemorySpace>;
+
+  MultigridPreconditioner(const grid_type& grid, const PoissonBoundary& boundary, const MultigridParams& params = {})
+      : params_(params) {
+    CROSSWIND_REQUIRE(params.pre_sweeps >= 0 && params.post_sweeps >= 0 && params.coarsest_sweeps >= 0,
+                      "multigrid: sweep counts must be >= 0 (pre {}, post {}, coarsest {})", params.pre_sweeps,
+                      params.post_sweeps, params.coarsest_sweeps);
+    CROSSWIND_REQUIRE(params.max_levels >= 1, "multigrid: max_levels must be >= 1, got {}", params.max_levels);
+    CROSSWIND_REQUIRE(params.semicoarsening_ratio >= 1.0, "multigrid: semicoarsening_ratio must be >= 1, got {}",
+                      params.semicoarsening_ratio);
+    levels_.push_back(std::make_unique<Level>(grid, boundary, 0));
+    while (static_cast<int>(levels_.size()) < params.max_levels) {
+      Level& fine = *levels_.back();
+      std::array<bool, 3> halve{};
+      if (!choose_axes(fine.grid, halve)) break;
+      std::array<grid::Axis, 3> axes{fine.grid.axis(0), fine.grid.axis(1), fine.grid.axis(2)};
+      for (int d = 0; d < 3; ++d)
+        if (halve[d]) {
+          std::vector<double> nodes;
+          const auto& fn = fine.grid.axis(d).nodes();
+          for (std::size_t i = 0; i < fn.size(); i += 2) nodes.push_back(fn[i]);
+          axes[d] = grid::Axis::from_nodes(std::move(nodes));
+        }
+      const grid_type coarse(axes, 1, {grid.periodic(0), grid.periodic(1), grid.periodic(2)});
+      levels_.push_back(std::make_unique<Level>(coarse, boundary, static_cast<int>(levels_.size())));
+      build_transfer(fine, *levels_.back(), halve, boundary);
+    }
+    int n_max = 1;
+    for (int d = 0; d < 3; ++d) n_max = std::max(n_max, levels_.back()->grid.cells(d));
+    coarsest_sweeps_ = params.coarsest_sweeps > 0 ? params.coarsest_sweeps : std::clamp(2 * n_max * n_max, 20, 2000);
+  }
+
+  /// Number of levels, the given grid included.
+  int levels() const { return static_cast<int>(levels_.size()); }
+  /// Cell counts of level l.
+  std::array<int, 3> level_cells(int l) const {
+    const auto& g = levels_[static_cast<std::size_t>(l)]->grid;
+    return {g.cells(0), g.cells(1), g.cells(2)};
+  }
+  /// The operator of level l (l = 0: the given grid's).
+  const operator_type& level_operator(int l) const { return levels_[static_cast<std::size_t>(l)]->op; }
+  int coarsest_sweeps() const { return coarsest_sweeps_; }
+
+  /// z = V r: one V-cycle from z = 0 (z's interior and periodic ghosts are written).
+  template <class Exec>
+  void apply(const Exec& exec, const field_type& r, const field_type& z) const {
+    cycle(exec, 0, r, z);
+  }
+  void apply(const field_type& r, const field_type& z) const { apply(Kokkos::DefaultExecutionSpace(), r, z); }
+
+  /// `sweeps` Gauss-Seidel sweeps on L x = b of level l (x: warm start); `reverse` runs
+  /// the colours and line directions in the reverse order (the adjoint sweep).
+  template <class Exec>
+  void smooth(const Exec& exec, int l, const field_type& b, const field_type& x, int sweeps, bool reverse) const {
+    const Level& lv = *levels_[static_cast<std::size_t>(l)];
+    for (int s = 0; s < sweeps; ++s) {
+      if (params_.smoother == Smoother::point) {
+        half_sweep(exec, lv, b, x, reverse ? 1 : 0);
+        half_sweep(exec, lv, b, x, reverse ? 0 : 1);
+      } else {
+        for (int a = 0; a < 3; ++a) {
+          const int d = reverse ? 2 - a : a;
+          line_sweep(exec, lv, b, x, d, reverse ? 1 : 0);
+          line_sweep(exec, lv, b, x, d, reverse ? 0 : 1);
+        }
+      }
+    }
+  }
+
+private:
+  using index_view = Kokkos::View<int*, MemorySpace>;
+  using weight_view = Kokkos::View<double*, MemorySpace>;
+
+  struct Level {
+    grid_type grid;
+    operator_type op;
+    field_type x, b, r;  // x, b unused on level 0 (the caller's z, r stand in)
+    field_type t;        // line-solve work (with r, free while smoothing)
+    // Transfer to the next coarser level, along each axis (sized by this level's cells):
+    // prolongation reads coarse cells own[s], nb[s] with weights w_own[s], w_nb[s].
+    index_view own[3], nb[3];
+    weight_view w_own[3], w_nb[3];
+    bool halved[3]{};
+
+    Level(const grid_type& g, const PoissonBoundary& boundary, int index)
+        : grid(g),
+          op(g, boundary),
+          x(grid::make_field<grid::Cell>(g, "poisson::mg_x_" + std::to_string(index))),
+          b(grid::make_field<grid::Cell>(g, "poisson::mg_b_" + std::to_string(index))),
+          r(grid::make_field<grid::Cell>(g, "poisson::mg_r_" + std::to_string(index))),
+          t(grid::make_field<grid::Cell>(g, "poisson::mg_t_" + std::to_string(index))) {}
+  };
+
+  bool choose_axes(const grid_type& g, std::array<bool, 3>& halve) const {
+    double h[3], h_min = 0.0;
+    bool any = false;
+    for (int d = 0; d < 3; ++d) {
+      const grid::Axis& a = g.axis(d);
+      h[d] = a.width(0);
+      for (int i = 1; i < a.cells(); ++i) h[d] = std::min(h[d], a.width(i));
+      const bool can = a.cells() % 2 == 0 && a.cells() >= 4;
+      halve[d] = can;
+      if (can) h_min = any ? std::min(h_min, h[d]) : h[d];
+      any = any || can;
+    }
+    if (!any) return false;
+    for (int d = 0; d < 3; ++d) halve[d] = halve[d] && h[d] <= params_.semicoarsening_ratio * h_min;
+    return true;
+  }
+
+  static void build_transfer(Level& fine, const Level& coarse, const std::array<bool, 3>& halve,
+                             const PoissonBoundary& boundary) {
+    const int gf = fine.grid.ghosts(), gc = coarse.grid.ghosts();
+    static const char* names[3] = {"x", "y", "z"};
+    for (int d = 0; d < 3; ++d) {
+      fine.halved[d] = halve[d];
+      const grid::Axis& fa = fine.grid.axis(d);
+      const grid::Axis& ca = coarse.grid.axis(d);
+      const int nf = fa.cells(), nc = ca.cells();
+      const std::string axis = names[d];
+      index_view own("crosswind::poisson::mg_own_" + axis, nf + 2 * gf), nb("crosswind::poisson::mg_nb_" + axis, nf + 2 * gf);
+      weight_view w_own("crosswind::poisson::mg_w_own_" + axis, nf + 2 * gf),
+          w_nb("crosswind::poisson::mg_w_nb_" + axis, nf + 2 * gf);
+      auto ho = Kokkos::create_mirror_view(own), hn = Kokkos::create_mirror_view(nb);
+      auto hwo = Kokkos::create_mirror_view(w_own), hwn = Kokkos::create_mirror_view(w_nb);
+      for (int s = 0; s < nf + 2 * gf; ++s) {
+        ho(s) = hn(s) = gc;
+        hwo(s) = hwn(s) = 0.0;
+      }
+      for (int i = 0; i < nf; ++i) {
+        const int s = i + gf;
+        if (!halve[d]) {
+          ho(s) = hn(s) = i + gc;
+          hwo(s) = 1.0;
+          continue;
+        }
+        const int I = i / 2;
+        const double xf = fa.centre(i), xC = ca.centre(I);
+        const int J = xf < xC ? I - 1 : I + 1;  // the coarse neighbour on xf's side
+        ho(s) = hn(s) = I + gc;
+        if (J >= 0 && J < nc) {
+          const double xJ = ca.centre(J);
+          hn(s) = J + gc;
+          hwn(s) = (xf - xC) / (xJ - xC);
+          hwo(s) = 1.0 - hwn(s);
+        } else {
+          const BoundaryKind kind = J < 0 ? boundary.lo[d] : boundary.hi[d];
+          if (kind == BoundaryKind::periodic) {
+            const double xJ = J < 0 ? ca.centre(nc - 1) - ca.length() : ca.centre(0) + ca.length();
+            hn(s) = J + gc;  // a periodic ghost of the coarse field
+            hwn(s) = (xf - xC) / (xJ - xC);
+            hwo(s) = 1.0 - hwn(s);
+          } else if (kind == BoundaryKind::dirichlet) {
+            const double xw = J < 0 ? ca.lo() : ca.hi();
+            hwo(s) = (xf - xw) / (xC - xw);
+          } else {
+            hwo(s) = 1.0;
+          }
+        }
+      }
+      Kokkos::deep_copy(own, ho);
+      Kokkos::deep_copy(nb, hn);
+      Kokkos::deep_copy(w_own, hwo);
+      Kokkos::deep_copy(w_nb, hwn);
+      fine.own[d] = own;
+      fine.nb[d] = nb;
+      fine.w_own[d] = w_own;
+      fine.w_nb[d] = w_nb;
+    }
+  }
+
+public:
+  // The members below launch kernels; they are public only because CUDA's extended lambdas
+  // may not sit in private member functions. Not part of the interface.
+  template <class Exec>
+  static void half_sweep(const Exec& exec, const Level& lv, const field_type& b, const field_type& x, int colour) {
+    lv.op.fill_ghosts(exec, x);
+    const auto st = lv.op.stencil();
+    const int g = st.g, nx = st.n[0];
+    Kokkos::parallel_for(
+        "crosswind::poisson::Multigrid::gauss_seidel",
+        Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {0, g, g}, {(nx + 1) / 2, g + st.n[1], g + st.n[2]}),
+        KOKKOS_LAMBDA(const int ih, const int j, const int k) {
+          const int i = g + 2 * ih + ((j + k + colour) & 1);  // i + j + k - 3g has the colour's parity
+          if (i >= g + nx) return;
+          x(i, j, k) = (st.off_diagonal(x, i, j, k) - b(i, j, k)) / st.diagonal(i, j, k);
+        });
+  }
+
+  // Zebra line Gauss-Seidel along axis d: the lines whose two other interior indices have
+  // the sum parity `colour` are solved exactly (Thomas algorithm) with their neighbours
+  // held; across a periodic end of the line the ghost's current value is held too.
+  template <class Exec>
+  static void line_sweep(const Exec& exec, const Level& lv, const field_type& b, const field_type& x, int d,
+                         int colour) {
+    lv.op.fill_ghosts(exec, x);
+    const auto st = lv.op.stencil();
+    const auto cp = lv.t, dp = lv.r;
+    const int g = st.g, n = st.n[d];
+    const int e1 = d == 0 ? 1 : 0, e2 = d == 2 ? 1 : 2;  // the two other axes
+    const int m1 = st.n[e1], m2 = (st.n[e2] + 1) / 2;
+    Kokkos::parallel_for(
+        "crosswind::poisson::Multigrid::line_gauss_seidel",
+        Kokkos::MDRangePolicy<Exec, Kokkos::Rank<2>>(exec, {0, 0}, {m1, m2}),
+        KOKKOS_LAMBDA(const int p1, const int h2) {
+          const int p2 = 2 * h2 + ((p1 + colour) & 1);
+          if (p2 >= st.n[e2]) return;
+          int c[3];
+          c[e1] = p1 + g;
+          c[e2] = p2 + g;
+          const double* lo = st.lo[d].data();
+          const double* hi = st.hi[d].data();
+          // Forward elimination: cp = sup / m, dp = (rhs - sub dp_prev) / m.
+          double cp_prev = 0.0, dp_prev = 0.0;
+          for (int s = g; s < g + n; ++s) {
+            c[d] = s;
+            const int i = c[0], j = c[1], k = c[2];
+            double rhs = st.off_diagonal(x, i, j, k) - st.off_diagonal_along(x, i, j, k, d) - b(i, j, k);
+            const double sub = s > g ? -lo[s] : 0.0, sup = s < g + n - 1 ? -hi[s] : 0.0;
+            if (s == g && lo[s] != 0.0) rhs += lo[s] * (d == 0 ? x(i - 1, j, k) : (d == 1 ? x(i, j - 1, k) : x(i, j, k - 1)));
+            if (s == g + n - 1 && hi[s] != 0.0)
+              rhs += hi[s] * (d == 0 ? x(i + 1, j, k) : (d == 1 ? x(i, j + 1, k) : x(i, j, k + 1)));
+            const double m = st.diagonal(i, j, k) - sub * cp_prev;
+            cp_prev = sup / m;
+            dp_prev = (rhs - sub * dp_prev) / m;
+            cp(i, j, k) = cp_prev;
+            dp(i, j, k) = dp_prev;
+          }
+          // Back substitution.
+          double next = 0.0;
+          for (int s = g + n - 1; s >= g; --s) {
+            c[d] = s;
+            const int i = c[0], j = c[1], k = c[2];
+            next = dp(i, j, k) - cp(i, j, k) * next;
+            x(i, j, k) = next;
+          }
+        });
+  }
+
+  template <class Exec>
+  void cycle(const Exec& exec, int l, const field_type& b, const field_type& x) const {
+    const Level& lv = *levels_[static_cast<std::size_t>(l)];
+    Kokkos::deep_copy(exec, x, 0.0);
+    if (l + 1 == levels()) {
+      if (lv.op.singular()) {
+        // Round-off leaves a tiny mean in b; the sweeps would turn it into a drift of x.
+        if (b.data() != lv.b.data()) Kokkos::deep_copy(exec, lv.b, b);  // level 0 alone: keep the caller's r
+        lv.op.remove_mean(exec, lv.b);
+        smooth(exec, l, lv.b, x, coarsest_sweeps_, false);
+      } else {
+        smooth(exec, l, b, x, coarsest_sweeps_, false);
+      }
+      return;
+    }
+    const Level& cv = *levels_[static_cast<std::size_t>(l + 1)];
+    smooth(exec, l, b, x, params_.pre_sweeps, false);
+    lv.op.residual(exec, b, x, lv.r);
+    restrict_residual(exec, lv, cv);
+    cycle(exec, l + 1, cv.b, cv.x);
+    prolong_add(exec, lv, cv, x);
+    smooth(exec, l, b, x, params_.post_sweeps, true);
+  }
+
+  // b_c(I) = sum_{children f} V_f r_f / V_I.
+  template <class Exec>
+  static void restrict_residual(const Exec& exec, const Level& fine, const Level& coarse) {
+    const auto sf = fine.op.stencil();
+    const auto sc = coarse.op.stencil();
+    const auto r = fine.r;
+    const auto b = coarse.b;
+    const int gf = sf.g, gc = sc.g;
+    const int hx = fine.halved[0] ? 2 : 1, hy = fine.halved[1] ? 2 : 1, hz = fine.halved[2] ? 2 : 1;
+    Kokkos::parallel_for(
+        "crosswind::poisson::Multigrid::restrict", coarse.op.interior(exec),
+        KOKKOS_LAMBDA(const int I, const int J, const int K) {
+          const int i0 = (I - gc) * hx + gf, j0 = (J - gc) * hy + gf, k0 = (K - gc) * hz + gf;
+          double s = 0.0;
+          for (int c = 0; c < hz; ++c)
+            for (int bb = 0; bb < hy; ++bb)
+              for (int a = 0; a < hx; ++a)
+                s += sf.volume(i0 + a, j0 + bb, k0 + c) * r(i0 + a, j0 + bb, k0 + c);
+          b(I, J, K) = s / sc.volume(I, J, K);
+        });
+  }
+
+  // x_f += P x_c, the tensor product of the per-axis 1-D interpolations.
+  template <class Exec>
+  static void prolong_add(const Exec& exec, const Level& fine, const Level& coarse, const field_type& x) {
+    coarse.op.fill_ghosts(exec, coarse.x);
+    const auto xc = coarse.x;
+    const auto ox = fine.own[0], oy = fine.own[1], oz = fine.own[2];
+    const auto nx = fine.nb[0], ny = fine.nb[1], nz = fine.nb[2];
+    const auto wox = fine.w_own[0], woy = fine.w_own[1], woz = fine.w_own[2];
+    const auto wnx = fine.w_nb[0], wny = fine.w_nb[1], wnz = fine.w_nb[2];
+    Kokkos::parallel_for(
+        "crosswind::poisson::Multigrid::prolong", fine.op.interior(exec),
+        KOKKOS_LAMBDA(const int i, const int j, const int k) {
+          const int ia = ox(i), ib = nx(i), ja = oy(j), jb = ny(j), ka = oz(k), kb = nz(k);
+          const double ua = wox(i), ub = wnx(i), va = woy(j), vb = wny(j), ta = woz(k), tb = wnz(k);
+          const double lo = va * (ua * xc(ia, ja, ka) + ub * xc(ib, ja, ka)) + vb * (ua * xc(ia, jb, ka) + ub * xc(ib, jb, ka));
+          const double hi = va * (ua * xc(ia, ja, kb) + ub * xc(ib, ja, kb)) + vb * (ua * xc(ia, jb, kb) + ub * xc(ib, jb, kb));
+          x(i, j, k) += ta * lo + tb * hi;
+        });
+  }
+
+private:
+  MultigridParams params_;
+  int coarsest_sweeps_ = 20;
+  std::vector<std::unique_ptr<Level>> levels_;
+};
+
+} // namespace crosswind::poisson

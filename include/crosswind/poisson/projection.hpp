@@ -1,0 +1,102 @@
+#pragma once
+/// \file projection.hpp
+/// \brief The discrete divergence of a staggered velocity and the gradient correction of
+/// the projection, with the face gradient of the Poisson operator (poisson_operator.hpp),
+/// so that D (u - s G phi) = D u - s L phi exactly.
+///
+///   (D u)_i  = (u_{i+1} - u_i) / dx_i + (same along y, z)            at cell centres
+///   (G phi)_i = (phi_i - phi_{i-1}) / (xc_i - xc_{i-1})               on x-face i
+///
+/// On a boundary face: periodic, the interior formula across the periodic ghost (face n is
+/// the image of face 0 and gets the same value); Neumann, G = 0 (the face velocity is left
+/// as it is); Dirichlet, G = (phi_0 - 0) / (dx_0 / 2) at the low face and
+/// (0 - phi_{n-1}) / (dx_{n-1} / 2) at the high face.
+
+#include <Kokkos_Core.hpp>
+
+#include <crosswind/grid/halo_exchange.hpp>
+#include <crosswind/grid/location.hpp>
+#include <crosswind/grid/rectilinear_grid.hpp>
+#include <crosswind/grid/staggered_fields.hpp>
+#include <crosswind/poisson/poisson_operator.hpp>
+
+namespace crosswind::poisson {
+
+/// \brief Divergence and gradient correction on one grid. Launches kernels on the given
+/// execution space; allocates nothing after construction; does not fence.
+template <class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space>
+class Projection {
+public:
+  using field_type = grid::Field<double, MemorySpace>;
+  using grid_type = grid::RectilinearGrid<MemorySpace>;
+
+  Projection(const grid_type& grid, const PoissonBoundary& boundary) : op_(grid, boundary), g_(grid.ghosts()) {
+    for (int d = 0; d < 3; ++d) {
+      n_[d] = grid.cells(d);
+      centres_[d] = grid.centres(d);
+      widths_[d] = grid.widths(d);
+    }
+  }
+
+  /// div = D(u, v, w) on the interior cells (the face fields' interior faces are read).
+  template <class Exec>
+  void divergence(const Exec& exec, const field_type& u, const field_type& v, const field_type& w,
+                  const field_type& div) const {
+    const auto dx = widths_[0], dy = widths_[1], dz = widths_[2];
+    Kokkos::parallel_for(
+        "crosswind::poisson::Projection::divergence", op_.interior(exec),
+        KOKKOS_LAMBDA(const int i, const int j, const int k) {
+          div(i, j, k) = (u(i + 1, j, k) - u(i, j, k)) / dx(i) + (v(i, j + 1, k) - v(i, j, k)) / dy(j) +
+                         (w(i, j, k + 1) - w(i, j, k)) / dz(k);
+        });
+  }
+
+  /// (u, v, w) -= scale G phi on every face, boundary faces by their condition; fills
+  /// phi's periodic ghosts first.
+  template <class Exec>
+  void correct(const Exec& exec, const field_type& phi, double scale, const field_type& u, const field_type& v,
+               const field_type& w) const {
+    op_.fill_ghosts(exec, phi);
+    correct_axis<0>(exec, phi, scale, u);
+    correct_axis<1>(exec, phi, scale, v);
+    correct_axis<2>(exec, phi, scale, w);
+  }
+
+  const PoissonOperator<MemorySpace>& op() const { return op_; }
+
+  // The members below launch kernels; they are public only because CUDA's extended lambdas
+  // may not sit in private member functions. Not part of the interface.
+  template <int D, class Exec>
+  void correct_axis(const Exec& exec, const field_type& phi, double scale, const field_type& f) const {
+    const int g = g_, n = n_[D];
+    int hi[3] = {g + n_[0], g + n_[1], g + n_[2]};
+    hi[D] += 1;  // faces 0..n
+    const auto xc = centres_[D], dx = widths_[D];
+    const int lo_kind = static_cast<int>(op_.boundary().lo[D]), hi_kind = static_cast<int>(op_.boundary().hi[D]);
+    const int periodic = static_cast<int>(BoundaryKind::periodic), dirichlet = static_cast<int>(BoundaryKind::dirichlet);
+    Kokkos::parallel_for(
+        "crosswind::poisson::Projection::correct",
+        Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {g, g, g}, {hi[0], hi[1], hi[2]}),
+        KOKKOS_LAMBDA(const int i, const int j, const int k) {
+          const int s = D == 0 ? i : (D == 1 ? j : k);  // face s - g, between cells s - 1 and s
+          const int im = D == 0 ? i - 1 : i, jm = D == 1 ? j - 1 : j, km = D == 2 ? k - 1 : k;
+          double grad = 0.0;
+          if (s == g && lo_kind != periodic) {
+            if (lo_kind == dirichlet) grad = phi(i, j, k) / (0.5 * dx(s));
+          } else if (s == g + n && hi_kind != periodic) {
+            if (hi_kind == dirichlet) grad = -phi(im, jm, km) / (0.5 * dx(s - 1));
+          } else {
+            grad = (phi(i, j, k) - phi(im, jm, km)) / (xc(s) - xc(s - 1));
+          }
+          f(i, j, k) -= scale * grad;
+        });
+  }
+
+private:
+  PoissonOperator<MemorySpace> op_;
+  int g_;
+  int n_[3]{};
+  typename grid_type::metric_view centres_[3], widths_[3];
+};
+
+} // namespace crosswind::poisson

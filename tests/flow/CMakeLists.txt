@@ -1,0 +1,3 @@
+crosswind_add_test(test_flow_contracts SOURCES test_convection_contract.cpp test_sgs_contract.cpp LABELS unit)
+crosswind_add_test(test_flow_verification SOURCES test_convection_verification.cpp test_sgs_verification.cpp
+                   LABELS verification)

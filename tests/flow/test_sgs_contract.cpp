@@ -1,0 +1,53 @@
+// Every SGS model meets the contract; pointwise values on given cell states.
+#include <cmath>
+
+#include <crosswind/flow/sgs.hpp>
+
+#include <gtest/gtest.h>
+
+using namespace crosswind::flow::sgs;
+
+namespace {
+static_assert(check_valid_sgs_model<NoModel>());
+static_assert(check_valid_sgs_model<Smagorinsky<>>());
+static_assert(check_valid_sgs_model<Smagorinsky<VanDriest>>());
+static_assert(check_valid_sgs_model<Wale>());
+static_assert(check_valid_wall_damping<NoDamping>() && check_valid_wall_damping<VanDriest>());
+static_assert(!NoModel::needs_wall_distance && !Smagorinsky<>::needs_wall_distance && !Wale::needs_wall_distance);
+static_assert(Smagorinsky<VanDriest>::needs_wall_distance);
+struct NotAModel {
+  static constexpr const char* name = "x";
+};
+static_assert(!is_sgs_model_v<NotAModel> && !is_sgs_model_v<double>);
+
+CellState<double> shear(double S, double y = 1e30, double u = 0.0) {
+  CellState<double> s{};
+  s.grad[0][1] = S;
+  s.velocity[0] = u;
+  s.delta = 0.1;
+  s.wall_distance = y;
+  return s;
+}
+} // namespace
+
+TEST(SgsContract, NoModelIsZero) { EXPECT_EQ(NoModel{}.nu_t(shear(3.0)), 0.0); }
+
+TEST(SgsContract, SmagorinskyOfPureShear) {
+  EXPECT_NEAR(Smagorinsky<>{}.nu_t(shear(3.0)), 0.15 * 0.15 * 0.01 * 3.0, 1e-16);
+  EXPECT_NEAR(Smagorinsky<>{}.nu_t(shear(-3.0)), 0.15 * 0.15 * 0.01 * 3.0, 1e-16);
+}
+
+TEST(SgsContract, VanDriestUsesTheLogLawAwayFromTheSublayer) {
+  VanDriest vd;
+  const double nu = vd.params.nu, ut = 0.5, y = 0.01;  // y+ = 333
+  const double U = ut * (std::log(y * ut / nu) / 0.41 + 5.2);
+  EXPECT_NEAR(vd.friction_velocity(U, y), ut, 1e-6 * ut);
+  EXPECT_NEAR(vd.factor(shear(1.0, y, U)), 1.0 - std::exp(-y * ut / nu / 26.0), 1e-6);
+}
+
+TEST(SgsContract, WaleIsZeroForPureShearAndPositiveWithRotation) {
+  EXPECT_EQ(Wale{}.nu_t(shear(3.0)), 0.0);
+  CellState<double> s = shear(0.0);
+  s.grad[0][0] = 1.0, s.grad[1][1] = -1.0, s.grad[0][1] = -2.0, s.grad[1][0] = 2.0;
+  EXPECT_GT(Wale{}.nu_t(s), 0.0);
+}

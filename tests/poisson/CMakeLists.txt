@@ -1,0 +1,2 @@
+crosswind_add_test(test_poisson_unit SOURCES test_poisson_operator.cpp LABELS unit)
+crosswind_add_test(test_poisson_verification SOURCES test_poisson_verification.cpp LABELS verification)

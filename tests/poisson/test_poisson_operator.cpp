@@ -1,0 +1,155 @@
+// Unit tests of the Poisson room: boundary validation, symmetry and null space of L, the
+// projection identity D(u - G phi) = D u - L phi, the multigrid hierarchy.
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <test_support.hpp>
+
+#include "poisson_fixtures.hpp"
+
+using namespace crosswind;
+using namespace crosswind::test::poisson;
+using poisson::BoundaryKind;
+using poisson::PoissonBoundary;
+
+namespace {
+
+double noise(double x, double y, double z) {
+  const double s = std::sin(12.9898 * x + 78.233 * y + 37.719 * z) * 43758.5453;
+  return s - std::floor(s) - 0.5;
+}
+
+Grid stretched_grid(bool px, bool py, bool pz) {
+  return Grid({grid::Axis::clustered(0, 2, 12, 0.8, 1.2, 4, 0.2), grid::Axis::clustered(0, 1, 10, 0.3, 0.5, 3, 0.1),
+               grid::Axis::uniform(0, 0.5, 8)},
+              2, {px, py, pz});
+}
+
+PoissonBoundary mixed_boundary() {
+  PoissonBoundary b;
+  b.lo = {BoundaryKind::periodic, BoundaryKind::neumann, BoundaryKind::dirichlet};
+  b.hi = {BoundaryKind::periodic, BoundaryKind::dirichlet, BoundaryKind::neumann};
+  return b;
+}
+
+} // namespace
+
+TEST(PoissonBoundary, PeriodicFacesMustMatchTheGrid) {
+  const Grid grid = stretched_grid(true, false, false);
+  PoissonBoundary b = mixed_boundary();
+  b.hi[0] = BoundaryKind::neumann;
+  const std::string message = test::error_of([&] { poisson::PoissonOperator<> op(grid, b); });
+  EXPECT_TRUE(test::contains(message, "x faces are only one periodic")) << message;
+  b = mixed_boundary();
+  b.lo[1] = b.hi[1] = BoundaryKind::periodic;
+  EXPECT_TRUE(test::contains(test::error_of([&] { poisson::PoissonOperator<> op(grid, b); }), "y axis is not periodic"));
+  EXPECT_FALSE(mixed_boundary().singular());
+  EXPECT_TRUE(PoissonBoundary::for_grid(grid).singular());
+}
+
+TEST(PoissonOperator, IsSymmetricInTheVolumeWeightedInnerProduct) {
+  const Grid grid = stretched_grid(true, false, false);
+  const poisson::PoissonOperator<> op(grid, mixed_boundary());
+  const auto a = sample(grid, noise), b = sample(grid, [](double x, double y, double z) { return noise(z, x, y); });
+  const auto la = sample(grid, [](double, double, double) { return 0.0; });
+  const auto lb = sample(grid, [](double, double, double) { return 0.0; });
+  const Kokkos::DefaultExecutionSpace exec;
+  op.apply(exec, a, la);
+  op.apply(exec, b, lb);
+  const double ab = op.dot(exec, a, lb), ba = op.dot(exec, la, b);
+  EXPECT_NEAR(ab, ba, 1e-12 * std::abs(ab));
+  EXPECT_LT(op.dot(exec, a, la), 0.0);  // -L is positive definite with a Dirichlet face
+}
+
+TEST(PoissonOperator, ConstantsSpanTheNullSpaceOnlyWithoutDirichletFaces) {
+  const Grid grid = stretched_grid(true, false, true);
+  const auto one = sample(grid, [](double, double, double) { return 1.0; });
+  const auto out = sample(grid, noise);
+  const Kokkos::DefaultExecutionSpace exec;
+  const poisson::PoissonOperator<> neumann(grid, PoissonBoundary::for_grid(grid));
+  EXPECT_TRUE(neumann.singular());
+  neumann.apply(exec, one, out);
+  EXPECT_LT(max_abs(grid, out), 1e-10);
+  const poisson::PoissonOperator<> outlet(grid, PoissonBoundary::for_grid(grid, BoundaryKind::dirichlet));
+  outlet.apply(exec, one, out);
+  EXPECT_GT(max_abs(grid, out), 1.0);
+}
+
+TEST(PoissonOperator, ResidualIsRhsMinusL) {
+  const Grid grid = stretched_grid(true, false, false);
+  const poisson::PoissonOperator<> op(grid, mixed_boundary());
+  const auto phi = sample(grid, noise), rhs = sample(grid, [](double x, double, double) { return x; });
+  const auto lphi = sample(grid, noise), r = sample(grid, noise), expected = sample(grid, noise);
+  const Kokkos::DefaultExecutionSpace exec;
+  op.apply(exec, phi, lphi);
+  op.residual(exec, rhs, phi, r);
+  Kokkos::deep_copy(expected, rhs);
+  Kokkos::parallel_for(
+      "crosswind::test::poisson::expected", op.interior(exec),
+      KOKKOS_LAMBDA(const int i, const int j, const int k) { expected(i, j, k) -= lphi(i, j, k); });
+  EXPECT_LT(rms_difference(grid, r, expected, false), 1e-12 * max_abs(grid, lphi));
+}
+
+TEST(PoissonProjection, DivergenceOfTheCorrectionIsTheOperator) {
+  // D(u - s G phi) = D u - s L phi to round-off, for every kind of boundary face.
+  for (const bool periodic_x : {true, false}) {
+    const Grid grid = stretched_grid(periodic_x, false, false);
+    PoissonBoundary b = mixed_boundary();
+    if (!periodic_x) b.lo[0] = BoundaryKind::dirichlet, b.hi[0] = BoundaryKind::neumann;
+    const poisson::Projection<> projection(grid, b);
+    auto u = grid::make_field<grid::FaceX>(grid, "test::u"), v = grid::make_field<grid::FaceY>(grid, "test::v"),
+         w = grid::make_field<grid::FaceZ>(grid, "test::w");
+    for (auto* f : {&u, &v, &w}) {
+      auto h = Kokkos::create_mirror_view(*f);
+      for (std::size_t k = 0; k < h.extent(2); ++k)
+        for (std::size_t j = 0; j < h.extent(1); ++j)
+          for (std::size_t i = 0; i < h.extent(0); ++i) h(i, j, k) = noise(0.1 * i, 0.2 * j + (f == &v), 0.3 * k + (f == &w));
+      Kokkos::deep_copy(*f, h);
+    }
+    grid::LocalHalo<>(grid).exchange<grid::FaceX>(Kokkos::DefaultExecutionSpace(), u);
+    const auto phi = sample(grid, noise);
+    const auto div0 = sample(grid, noise), div1 = sample(grid, noise), lphi = sample(grid, noise);
+    const Kokkos::DefaultExecutionSpace exec;
+    const double s = 0.7;
+    projection.divergence(exec, u, v, w, div0);
+    projection.correct(exec, phi, s, u, v, w);
+    projection.divergence(exec, u, v, w, div1);
+    projection.op().apply(exec, phi, lphi);
+    Kokkos::parallel_for(
+        "crosswind::test::poisson::expected_divergence", projection.op().interior(exec),
+        KOKKOS_LAMBDA(const int i, const int j, const int k) { div0(i, j, k) -= s * lphi(i, j, k); });
+    EXPECT_LT(rms_difference(grid, div1, div0, false), 1e-12 * max_abs(grid, lphi)) << "periodic x: " << periodic_x;
+  }
+}
+
+TEST(PoissonMultigrid, SemiCoarsensTheFineAxesFirst) {
+  // dz = dx / 8: z alone is halved while its cells are more than 1.5 times finer than those
+  // of x and y (and while it can be), then x and y.
+  const Grid grid({grid::Axis::uniform(0, 8, 16), grid::Axis::uniform(0, 8, 16), grid::Axis::uniform(0, 1, 16)}, 1,
+                  {true, true, false});
+  const poisson::MultigridPreconditioner<> mg(grid, PoissonBoundary::for_grid(grid));
+  const std::vector<std::array<int, 3>> expected{{16, 16, 16}, {16, 16, 8}, {16, 16, 4}, {16, 16, 2},
+                                                 {8, 8, 2},    {4, 4, 2},   {2, 2, 2}};
+  ASSERT_EQ(mg.levels(), static_cast<int>(expected.size()));
+  for (int l = 0; l < mg.levels(); ++l) EXPECT_EQ(mg.level_cells(l), expected[static_cast<std::size_t>(l)]) << "level " << l;
+  // An isotropic grid is halved along all axes at once.
+  const Grid cube({grid::Axis::uniform(0, 1, 8), grid::Axis::uniform(0, 1, 8), grid::Axis::uniform(0, 1, 8)}, 1,
+                  {false, false, false});
+  const poisson::MultigridPreconditioner<> mg_cube(cube, PoissonBoundary{});
+  ASSERT_EQ(mg_cube.levels(), 3);
+  EXPECT_EQ(mg_cube.level_cells(1), (std::array<int, 3>{4, 4, 4}));
+}
+
+TEST(PoissonConjugateGradient, ZeroRhsGivesZeroAtOnce) {
+  const Grid grid = stretched_grid(true, false, false);
+  const poisson::ConjugateGradient<> cg(grid, mixed_boundary());
+  const auto rhs = sample(grid, [](double, double, double) { return 0.0; }), phi = sample(grid, noise);
+  const auto status = cg.solve(rhs, phi);
+  EXPECT_TRUE(status.converged);
+  EXPECT_EQ(status.iterations, 0);
+  EXPECT_EQ(max_abs(grid, phi), 0.0);
+}
