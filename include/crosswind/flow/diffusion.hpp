@@ -1,0 +1,138 @@
+#pragma once
+/// \file diffusion.hpp
+/// \brief The viscous term ∇·(2 ν_tot S) of each momentum component on its staggered
+/// control volume, ν_tot = ν + ν_t, S_ij = ½(∂u_i/∂x_j + ∂u_j/∂x_i).
+///
+/// Discretization (component c on the faces normal to axis c; the control volumes and
+/// lengths L_D are those of convective_term.hpp):
+///
+///   D_c = Σ_D [ τ_cD^+ − τ_cD^- ] / L_D,   τ_cD = ν_tot (∂u_c/∂x_D + ∂u_D/∂x_c)
+///
+///   - D = c: the faces of the control volume are the two cell centres; there
+///     τ_cc = 2 ν_cell (u_c,i+1 − u_c,i)/Δx_c,i (compact difference over the cell);
+///     L_c = x^c_i − x^c_{i−1} (centre distance);
+///   - D ≠ c: the faces are grid edges (nodes along c and D, centres along the third
+///     axis); ∂u_c/∂x_D = (u_c,j+1 − u_c,j)/(x^c_D,j+1 − x^c_D,j) and
+///     ∂u_D/∂x_c = (u_D,i − u_D,i−1)/(x^c_c,i − x^c_c,i−1) (centre distances), and ν_tot is
+///     the arithmetic mean of the four cells around the edge; L_D = Δx_D (cell width).
+///
+/// The full stress form is implemented. For constant ν_tot the transposed part
+/// Σ_D δ_D(ν δ_c u_D) equals ν G_c(D u) exactly (the differences commute on a rectilinear
+/// grid), with G and D the gradient and divergence of the projection: for a discretely
+/// divergence-free field it vanishes and D_c is the stretched-grid Laplacian ν ∇²u_c with the
+/// control volumes of convective_term.hpp.
+///
+/// Evaluated at every point of each component's field except the ghosts. The ghost layers
+/// (one) of u, v, w and of ν_t must be filled. Launches three kernels on `exec`, does not
+/// fence, allocates nothing.
+
+#include <Kokkos_Core.hpp>
+
+#include <crosswind/core/error.hpp>
+#include <crosswind/grid/location.hpp>
+#include <crosswind/grid/rectilinear_grid.hpp>
+
+namespace crosswind::flow {
+
+namespace detail {
+
+template <int C, class FieldView, class MetricView>
+struct ViscousTermKernel {
+  using scalar = typename FieldView::non_const_value_type;
+
+  scalar nu;
+  FieldView vel0, vel1, vel2, nu_t, out;
+  MetricView centres0, centres1, centres2, widths0, widths1, widths2;
+  int g;
+
+  KOKKOS_INLINE_FUNCTION const FieldView& vel(int d) const { return d == 0 ? vel0 : (d == 1 ? vel1 : vel2); }
+  KOKKOS_INLINE_FUNCTION const MetricView& centres(int d) const {
+    return d == 0 ? centres0 : (d == 1 ? centres1 : centres2);
+  }
+  KOKKOS_INLINE_FUNCTION const MetricView& widths(int d) const {
+    return d == 0 ? widths0 : (d == 1 ? widths1 : widths2);
+  }
+  // f at I shifted by m along axis a and by n along axis b.
+  KOKKOS_INLINE_FUNCTION static scalar at(const FieldView& f, const int* I, int a, int m, int b = 0, int n = 0) {
+    return f(I[0] + (a == 0 ? m : 0) + (b == 0 ? n : 0), I[1] + (a == 1 ? m : 0) + (b == 1 ? n : 0),
+             I[2] + (a == 2 ? m : 0) + (b == 2 ? n : 0));
+  }
+
+  // τ_cD on the control volume's upper face along D, for the point with array index I.
+  template <int D>
+  KOKKOS_INLINE_FUNCTION scalar upper_stress(const int* I) const {
+    const FieldView& q = vel(C);
+    if constexpr (D == C) {
+      // Cell I[C] (between faces I[C] and I[C]+1).
+      const scalar nc = nu + nu_t(I[0], I[1], I[2]);
+      return scalar(2) * nc * (at(q, I, C, 1) - q(I[0], I[1], I[2])) / widths(C)(I[C]);
+    } else {
+      // Edge: node I[C] along C, node I[D]+1 along D.
+      const int s = I[D];
+      const scalar dqc = (at(q, I, D, 1) - q(I[0], I[1], I[2])) / (centres(D)(s + 1) - centres(D)(s));
+      const FieldView& a = vel(D);
+      // u_D on D-face s+1 (array index s+1 along D), cells I[C]−1 and I[C] along C.
+      const scalar dad = (at(a, I, D, 1) - at(a, I, D, 1, C, -1)) / (centres(C)(I[C]) - centres(C)(I[C] - 1));
+      const scalar ne = nu + scalar(0.25) * (nu_t(I[0], I[1], I[2]) + at(nu_t, I, C, -1) + at(nu_t, I, D, 1) +
+                                             at(nu_t, I, C, -1, D, 1));
+      return ne * (dqc + dad);
+    }
+  }
+
+  template <int D>
+  KOKKOS_INLINE_FUNCTION scalar divergence_part(const int* I) const {
+    int L[3] = {I[0], I[1], I[2]};
+    L[D] -= 1;
+    const scalar length = D == C ? centres(D)(I[D]) - centres(D)(I[D] - 1) : widths(D)(I[D]);
+    return (upper_stress<D>(I) - upper_stress<D>(L)) / length;
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, const int j, const int k) const {
+    const int I[3] = {i + g, j + g, k + g};
+    out(I[0], I[1], I[2]) = divergence_part<0>(I) + divergence_part<1>(I) + divergence_part<2>(I);
+  }
+};
+
+template <int C, class Exec, class MemorySpace, class FieldView>
+void launch_viscous_term(const Exec& exec, const grid::RectilinearGrid<MemorySpace>& grid, double nu,
+                         const FieldView& nu_t, const FieldView& u, const FieldView& v, const FieldView& w,
+                         const FieldView& out) {
+  using metric = typename grid::RectilinearGrid<MemorySpace>::metric_view;
+  const int g = grid.ghosts();
+  int n[3];
+  for (int d = 0; d < 3; ++d) n[d] = grid.cells(d) + (d == C ? 1 : 0);
+  for (int d = 0; d < 3; ++d) {
+    CROSSWIND_REQUIRE(static_cast<int>(out.extent(d)) == n[d] + 2 * g,
+                      "viscous_term: output for component {} has extent {} along axis {}, expected {}", C,
+                      out.extent(d), d, n[d] + 2 * g);
+    CROSSWIND_REQUIRE(static_cast<int>(nu_t.extent(d)) == grid.cells(d) + 2 * g,
+                      "viscous_term: nu_t is not a Cell field along axis {}", d);
+  }
+  ViscousTermKernel<C, FieldView, metric> kernel{
+      nu, u, v, w, nu_t, out, grid.centres(0), grid.centres(1), grid.centres(2), grid.widths(0), grid.widths(1),
+      grid.widths(2), g};
+  static const char* labels[3] = {"crosswind::flow::viscous_term_u", "crosswind::flow::viscous_term_v",
+                                  "crosswind::flow::viscous_term_w"};
+  Kokkos::parallel_for(labels[C], Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {0, 0, 0}, {n[0], n[1], n[2]}),
+                       kernel);
+}
+
+} // namespace detail
+
+/// \brief Viscous terms D_u, D_v, D_w = ∇·(2 (ν + ν_t) S) on the staggered grid.
+/// \param exec  execution space instance the kernels run on (no fence)
+/// \param nu    molecular kinematic viscosity [m²/s]
+/// \param nu_t  eddy viscosity at Cell centres, one ghost layer filled [m²/s]
+/// \param u,v,w velocity on FaceX, FaceY, FaceZ, one ghost layer filled [m/s]
+/// \param Du,Dv,Dw outputs on FaceX, FaceY, FaceZ [m/s²]; ghosts are left untouched
+template <class Exec, class MemorySpace, class FieldView>
+void viscous_term(const Exec& exec, const grid::RectilinearGrid<MemorySpace>& grid, double nu, const FieldView& nu_t,
+                  const FieldView& u, const FieldView& v, const FieldView& w, const FieldView& Du,
+                  const FieldView& Dv, const FieldView& Dw) {
+  static_assert(FieldView::rank == 3, "viscous_term: fields are rank-3 Views");
+  detail::launch_viscous_term<0>(exec, grid, nu, nu_t, u, v, w, Du);
+  detail::launch_viscous_term<1>(exec, grid, nu, nu_t, u, v, w, Dv);
+  detail::launch_viscous_term<2>(exec, grid, nu, nu_t, u, v, w, Dw);
+}
+
+} // namespace crosswind::flow

@@ -1,0 +1,318 @@
+#pragma once
+/// \file les_solver.hpp
+/// \brief The LES time step on a fully periodic box: Adams–Bashforth 2 for the explicit
+/// terms and the SMAC projection (increment form) for the pressure.
+///
+/// One step from u^n, p^n to u^{n+1}, p^{n+1} (dt_old: the previous step):
+///   1. ghosts of u, v, w, p (halo); ν_t from the SGS policy, its ghosts;
+///   2. R^n = −C(u^n) + D(u^n) + f, with C the convective term (convective_term.hpp), D the
+///      viscous term (diffusion.hpp) and f a uniform body force (the hook for a moving frame);
+///   3. predictor with variable-step AB2 and the old pressure gradient:
+///        u* = u^n + dt [ (1 + dt/(2 dt_old)) R^n − dt/(2 dt_old) R^{n−1} − G p^n ];
+///      the first step (and the first after set_velocity) is forward Euler: u* = u^n + dt (R^n − G p^n);
+///   4. SMAC increment: L φ = D u* / dt with the all-periodic Poisson operator, solved by
+///      multigrid-preconditioned CG (φ from 0); u^{n+1} = u* − dt G φ; p^{n+1} = p^n + φ.
+/// G, D, L are those of poisson/projection.hpp, so D u^{n+1} = dt (residual of the solve).
+/// In a periodic box the velocity is the same as with the non-incremental form (G p^n is
+/// removed by the projection); the increment form keeps φ = O(dt) and the pressure
+/// continuous in time.
+///
+/// All fields and work arrays are allocated in the constructor; `step` allocates nothing.
+/// `step` launches on `exec` and blocks on the Poisson solve's and the divergence's
+/// reductions.
+
+#include <array>
+#include <cmath>
+
+#include <Kokkos_Core.hpp>
+
+#include <crosswind/core/error.hpp>
+#include <crosswind/core/kokkos_compat.hpp>
+#include <crosswind/flow/convective_term.hpp>
+#include <crosswind/flow/diffusion.hpp>
+#include <crosswind/flow/sgs/eddy_viscosity.hpp>
+#include <crosswind/flow/sgs/no_model.hpp>
+#include <crosswind/grid/halo_exchange.hpp>
+#include <crosswind/grid/location.hpp>
+#include <crosswind/grid/rectilinear_grid.hpp>
+#include <crosswind/grid/staggered_fields.hpp>
+#include <crosswind/poisson/conjugate_gradient.hpp>
+#include <crosswind/poisson/poisson_operator.hpp>
+#include <crosswind/poisson/projection.hpp>
+
+namespace crosswind::flow {
+
+/// Outcome of one time step.
+struct StepStatus {
+  poisson::SolveStatus poisson;           ///< the pressure-increment solve
+  double max_divergence = 0.0;            ///< max |D u^{n+1}| over the cells after the correction [1/s]
+  double max_divergence_predictor = 0.0;  ///< max |D u*| before it [1/s]
+};
+
+/// Physical and numerical parameters of the LES solver.
+struct LesParams {
+  double nu = 0.0;                                 ///< molecular kinematic viscosity [m²/s] (>= 0)
+  std::array<double, 3> body_force{0.0, 0.0, 0.0};  ///< uniform acceleration f [m/s²]
+  poisson::SolverParams poisson{};                 ///< of the pressure solve
+};
+
+/// \brief LES of incompressible flow on a fully periodic rectilinear grid.
+/// \tparam Convection a convection scheme (convection_contract.hpp)
+/// \tparam Sgs        an SGS model without wall distance (sgs_contract.hpp)
+template <class Convection, class Sgs = sgs::NoModel, class MemSpace = Kokkos::DefaultExecutionSpace::memory_space>
+class LesSolver {
+public:
+  using memory_space = MemSpace;
+  using grid_type = grid::RectilinearGrid<MemSpace>;
+  using fields_type = grid::StaggeredFields<double, MemSpace>;
+  using field_type = grid::Field<double, MemSpace>;
+
+  LesSolver(const grid_type& grid, const LesParams& params, const Convection& scheme = {}, const Sgs& model = {})
+      : grid_(check_grid(grid)),
+        params_(params),
+        scheme_(scheme),
+        model_(model),
+        fields_(grid),
+        halo_(grid),
+        boundary_(poisson::PoissonBoundary::for_grid(grid)),
+        cg_(grid, boundary_, params.poisson),
+        projection_(grid, boundary_),
+        phi_(grid::make_field<grid::Cell>(grid, "flow::les_phi")),
+        rhs_(grid::make_field<grid::Cell>(grid, "flow::les_rhs")),
+        div_(grid::make_field<grid::Cell>(grid, "flow::les_div")) {
+    CROSSWIND_REQUIRE(params.nu >= 0.0 && std::isfinite(params.nu), "les: nu must be finite and >= 0, got {}",
+                      params.nu);
+    static_assert(!Sgs::needs_wall_distance, "LesSolver: the periodic solver has no walls for this SGS model");
+    rhs_now_[0] = grid::make_field<grid::FaceX>(grid, "flow::les_R_u");
+    rhs_now_[1] = grid::make_field<grid::FaceY>(grid, "flow::les_R_v");
+    rhs_now_[2] = grid::make_field<grid::FaceZ>(grid, "flow::les_R_w");
+    rhs_old_[0] = grid::make_field<grid::FaceX>(grid, "flow::les_Rold_u");
+    rhs_old_[1] = grid::make_field<grid::FaceY>(grid, "flow::les_Rold_v");
+    rhs_old_[2] = grid::make_field<grid::FaceZ>(grid, "flow::les_Rold_w");
+    visc_[0] = grid::make_field<grid::FaceX>(grid, "flow::les_D_u");
+    visc_[1] = grid::make_field<grid::FaceY>(grid, "flow::les_D_v");
+    visc_[2] = grid::make_field<grid::FaceZ>(grid, "flow::les_D_w");
+    for (int d = 0; d < 3; ++d) {
+      double m = grid.axis(d).width(0);
+      for (int i = 1; i < grid.cells(d); ++i) m = std::min(m, grid.axis(d).width(i));
+      min_width_[d] = m;
+    }
+  }
+
+  const grid_type& grid() const { return grid_; }
+  const LesParams& params() const { return params_; }
+  fields_type& fields() { return fields_; }
+  const fields_type& fields() const { return fields_; }
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  /// Sets the uniform body force f (e.g. the frame acceleration of a moving frame).
+  void set_body_force(const std::array<double, 3>& f) { params_.body_force = f; }
+
+  /// \brief Samples u, v, w from host functors f(x, y, z) at the face centres, fills the
+  /// ghosts, sets p = 0, t = 0 and restarts AB2 (the next step is forward Euler). The field
+  /// should be (discretely) divergence-free; the first step's projection removes the rest.
+  template <class FU, class FV, class FW>
+  void set_velocity(const FU& fu, const FV& fv, const FW& fw) {
+    sample<grid::FaceX>(fields_.u, fu);
+    sample<grid::FaceY>(fields_.v, fv);
+    sample<grid::FaceZ>(fields_.w, fw);
+    Kokkos::deep_copy(fields_.p, 0.0);
+    const typename MemSpace::execution_space exec;
+    fill_velocity_ghosts(exec);
+    exec.fence();
+    time_ = 0.0;
+    steps_ = 0;
+    dt_old_ = 0.0;
+  }
+
+  /// \brief Advances by dt [s]; returns the Poisson status and the divergences.
+  template <class Exec>
+  StepStatus step(const Exec& exec, double dt) {
+    CROSSWIND_REQUIRE(dt > 0.0 && std::isfinite(dt), "les: time step must be positive, got {}", dt);
+    auto& f = fields_;
+    // 1. ghosts, eddy viscosity
+    fill_velocity_ghosts(exec);
+    halo_.template exchange<grid::Cell>(exec, f.p);
+    sgs::eddy_viscosity(exec, grid_, model_, f.u, f.v, f.w, f.nu_t);
+    halo_.template exchange<grid::Cell>(exec, f.nu_t);
+    // 2. R^n = -C + D + f (C into rhs_now_, D into visc_)
+    convective_term(exec, grid_, scheme_, f.u, f.v, f.w, rhs_now_[0], rhs_now_[1], rhs_now_[2]);
+    viscous_term(exec, grid_, params_.nu, f.nu_t, f.u, f.v, f.w, visc_[0], visc_[1], visc_[2]);
+    // 3. AB2 predictor (forward Euler on the first step)
+    double a = 1.0, b = 0.0;
+    if (steps_ > 0) {
+      const double r = dt / (2.0 * dt_old_);
+      a = 1.0 + r;
+      b = r;
+    }
+    predictor<0>(exec, f.u, dt, a, b);
+    predictor<1>(exec, f.v, dt, a, b);
+    predictor<2>(exec, f.w, dt, a, b);
+    // 4. SMAC increment
+    StepStatus status;
+    projection_.divergence(exec, f.u, f.v, f.w, div_);
+    status.max_divergence_predictor = max_abs(exec, div_);
+    scaled_copy(exec, div_, 1.0 / dt, rhs_);
+    Kokkos::deep_copy(exec, phi_, 0.0);
+    status.poisson = cg_.solve(exec, rhs_, phi_);
+    projection_.correct(exec, phi_, dt, f.u, f.v, f.w);
+    scaled_copy(exec, phi_, 1.0, f.p, true);
+    fill_velocity_ghosts(exec);
+    projection_.divergence(exec, f.u, f.v, f.w, div_);
+    status.max_divergence = max_abs(exec, div_);
+    time_ += dt;
+    dt_old_ = dt;
+    ++steps_;
+    return status;
+  }
+  StepStatus step(double dt) { return step(typename MemSpace::execution_space(), dt); }
+
+  /// \brief Largest stable step for a CFL number `cfl` (about 0.5 for AB2 + Central2):
+  /// dt = cfl / (Σ_d max|u_d| / Δx_d,min + 2 ν_max Σ_d 1/Δx_d,min²), ν_max = ν + max ν_t.
+  double max_stable_dt(double cfl) const {
+    const typename MemSpace::execution_space exec;
+    const double um[3] = {max_abs_all(exec, fields_.u), max_abs_all(exec, fields_.v), max_abs_all(exec, fields_.w)};
+    const double nu_max = params_.nu + max_abs_all(exec, fields_.nu_t);
+    double rate = 0.0;
+    for (int d = 0; d < 3; ++d)
+      rate += um[d] / min_width_[d] + 2.0 * nu_max / (min_width_[d] * min_width_[d]);
+    return rate > 0.0 ? cfl / rate : 1e300;
+  }
+
+  /// \brief Kinetic energy ½ Σ u_c² V_c over the staggered control volumes [m⁵/s²]
+  /// (V_c: centre distance along c times the cell widths across; face n of an axis, the
+  /// image of face 0, is not counted twice). Blocks.
+  template <class Exec>
+  double kinetic_energy(const Exec& exec) const {
+    return 0.5 * (energy_part<0>(exec, fields_.u) + energy_part<1>(exec, fields_.v) + energy_part<2>(exec, fields_.w));
+  }
+  double kinetic_energy() const { return kinetic_energy(typename MemSpace::execution_space()); }
+
+  // The members below launch kernels; they are public only because CUDA's extended lambdas
+  // may not sit in private member functions. Not part of the interface.
+  template <class Exec>
+  void fill_velocity_ghosts(const Exec& exec) const {
+    halo_.template exchange<grid::FaceX>(exec, fields_.u);
+    halo_.template exchange<grid::FaceY>(exec, fields_.v);
+    halo_.template exchange<grid::FaceZ>(exec, fields_.w);
+  }
+
+  template <int C, class Exec>
+  void predictor(const Exec& exec, const field_type& q, double dt, double a, double b) {
+    const int g = grid_.ghosts();
+    int hi[3] = {g + grid_.cells(0), g + grid_.cells(1), g + grid_.cells(2)};
+    hi[C] += 1;
+    const auto R = rhs_now_[C], Rold = rhs_old_[C], Dv = visc_[C];
+    const auto p = fields_.p;
+    const auto xc = grid_.centres(C);
+    const double force = params_.body_force[C];
+    static const char* labels[3] = {"crosswind::flow::LesSolver::predictor_u", "crosswind::flow::LesSolver::predictor_v",
+                                    "crosswind::flow::LesSolver::predictor_w"};
+    Kokkos::parallel_for(
+        labels[C], Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {g, g, g}, {hi[0], hi[1], hi[2]}),
+        KOKKOS_LAMBDA(const int i, const int j, const int k) {
+          const int s = C == 0 ? i : (C == 1 ? j : k);
+          const int im = C == 0 ? i - 1 : i, jm = C == 1 ? j - 1 : j, km = C == 2 ? k - 1 : k;
+          const double grad_p = (p(i, j, k) - p(im, jm, km)) / (xc(s) - xc(s - 1));
+          const double r = -R(i, j, k) + Dv(i, j, k) + force;
+          q(i, j, k) += dt * (a * r - b * Rold(i, j, k) - grad_p);
+          Rold(i, j, k) = r;
+        });
+  }
+
+  template <class Exec>
+  void scaled_copy(const Exec& exec, const field_type& from, double scale, const field_type& to,
+                   bool accumulate = false) const {
+    Kokkos::parallel_for(
+        "crosswind::flow::LesSolver::scaled_copy", cg_.op().interior(exec),
+        KOKKOS_LAMBDA(const int i, const int j, const int k) {
+          to(i, j, k) = (accumulate ? to(i, j, k) : 0.0) + scale * from(i, j, k);
+        });
+  }
+
+  template <class Exec>
+  double max_abs(const Exec& exec, const field_type& a) const {
+    double m = 0.0;
+    Kokkos::parallel_reduce(
+        "crosswind::flow::LesSolver::max_abs", cg_.op().interior(exec),
+        KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
+          const double x = math::abs(a(i, j, k));
+          if (x > acc) acc = x;
+        },
+        Kokkos::Max<double>(m));
+    return m;
+  }
+
+  template <class Exec>
+  static double max_abs_all(const Exec& exec, const field_type& a) {
+    double m = 0.0;
+    Kokkos::parallel_reduce(
+        "crosswind::flow::LesSolver::max_abs_all",
+        Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(
+            exec, {0, 0, 0},
+            {static_cast<int>(a.extent(0)), static_cast<int>(a.extent(1)), static_cast<int>(a.extent(2))}),
+        KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
+          const double x = math::abs(a(i, j, k));
+          if (x > acc) acc = x;
+        },
+        Kokkos::Max<double>(m));
+    return m;
+  }
+
+  template <int C, class Exec>
+  double energy_part(const Exec& exec, const field_type& q) const {
+    const auto xc = grid_.centres(C), w0 = grid_.widths(0), w1 = grid_.widths(1), w2 = grid_.widths(2);
+    double s = 0.0;
+    Kokkos::parallel_reduce(
+        "crosswind::flow::LesSolver::kinetic_energy", cg_.op().interior(exec),
+        KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
+          const int t = C == 0 ? i : (C == 1 ? j : k);
+          const double len = xc(t) - xc(t - 1);
+          const double vol = len * (C == 0 ? 1.0 : w0(i)) * (C == 1 ? 1.0 : w1(j)) * (C == 2 ? 1.0 : w2(k));
+          acc += vol * q(i, j, k) * q(i, j, k);
+        },
+        Kokkos::Sum<double>(s));
+    return s;
+  }
+
+private:
+  static const grid_type& check_grid(const grid_type& grid) {
+    for (int d = 0; d < 3; ++d)
+      CROSSWIND_REQUIRE(grid.periodic(d), "les: this first solver needs a fully periodic box; axis {} is not periodic",
+                        d);
+    return grid;
+  }
+
+  template <class Location, class F>
+  void sample(const field_type& q, const F& fn) {
+    auto h = Kokkos::create_mirror_view(q);
+    Kokkos::deep_copy(h, q);
+    const int g = grid_.ghosts();
+    int n[3];
+    for (int d = 0; d < 3; ++d) n[d] = grid::points_along<Location>(d, grid_.cells(d));
+    auto coord = [&](int d, int i) {
+      return Location::normal == d ? grid_.axis(d).node(i) : grid_.axis(d).centre(i);
+    };
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) h(i + g, j + g, k + g) = fn(coord(0, i), coord(1, j), coord(2, k));
+    Kokkos::deep_copy(q, h);
+  }
+
+  grid_type grid_;
+  LesParams params_;
+  Convection scheme_;
+  Sgs model_;
+  fields_type fields_;
+  grid::LocalHalo<MemSpace> halo_;
+  poisson::PoissonBoundary boundary_;
+  poisson::ConjugateGradient<MemSpace> cg_;
+  poisson::Projection<MemSpace> projection_;
+  field_type phi_, rhs_, div_;
+  field_type rhs_now_[3], rhs_old_[3], visc_[3];
+  double min_width_[3]{};
+  double time_ = 0.0, dt_old_ = 0.0;
+  long steps_ = 0;
+};
+
+} // namespace crosswind::flow

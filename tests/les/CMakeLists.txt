@@ -1,0 +1,1 @@
+crosswind_add_test(test_les_verification SOURCES test_les_verification.cpp LABELS verification)
