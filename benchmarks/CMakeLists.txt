@@ -14,3 +14,9 @@ target_compile_definitions(bench_vehicle PRIVATE CROSSWIND_GIT_HASH="${crosswind
 # Keeps the benchmarks compiling and running; measures nothing worth reading.
 add_test(NAME smoke.bench_vehicle COMMAND bench_vehicle --benchmark_min_time=0.01)
 set_tests_properties(smoke.bench_vehicle PROPERTIES LABELS smoke TIMEOUT 120)
+
+add_executable(bench_flow bench_flow.cpp)
+target_link_libraries(bench_flow PRIVATE crosswind::crosswind benchmark::benchmark crosswind_warnings)
+target_compile_definitions(bench_flow PRIVATE CROSSWIND_GIT_HASH="${crosswind_git_hash}")
+add_test(NAME smoke.bench_flow COMMAND bench_flow --benchmark_min_time=0.001 --benchmark_filter=/64$|Triad|/32$)
+set_tests_properties(smoke.bench_flow PROPERTIES LABELS smoke TIMEOUT 300)
