@@ -10,6 +10,8 @@
 #include <Kokkos_Core.hpp>
 #include <benchmark/benchmark.h>
 
+#include "bench_main.hpp"
+
 #include <crosswind/config.hpp>
 #include <crosswind/flow/convection.hpp>
 #include <crosswind/flow/les_solver.hpp>
@@ -132,14 +134,4 @@ BENCHMARK(BM_Divergence)->Arg(64)->Arg(128)->UseManualTime()->Unit(benchmark::kM
 BENCHMARK(BM_VCycle)->Arg(64)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LesStep)->Arg(32)->Arg(64)->UseManualTime()->Unit(benchmark::kMillisecond);
 
-int main(int argc, char** argv) {
-  Kokkos::ScopeGuard kokkos(argc, argv);
-  benchmark::Initialize(&argc, argv);
-  benchmark::AddCustomContext("crosswind_version", CROSSWIND_VERSION_STRING);
-  benchmark::AddCustomContext("crosswind_git", CROSSWIND_GIT_HASH);
-  benchmark::AddCustomContext("kokkos_version", std::to_string(KOKKOS_VERSION));
-  benchmark::AddCustomContext("kokkos_execution_space", Kokkos::DefaultExecutionSpace::name());
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+CROSSWIND_BENCHMARK_MAIN()

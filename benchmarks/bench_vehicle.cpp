@@ -9,6 +9,8 @@
 #include <Kokkos_Core.hpp>
 #include <benchmark/benchmark.h>
 
+#include "bench_main.hpp"
+
 #include <crosswind/aero.hpp>
 #include <crosswind/config.hpp>
 #include <crosswind/coupling/truck_gust_case.hpp>
@@ -85,14 +87,4 @@ BENCHMARK_TEMPLATE(BM_Rk4Step, tire::MagicFormula, cw::aero::StripTheory)->Name(
 
 } // namespace
 
-int main(int argc, char** argv) {
-  Kokkos::ScopeGuard kokkos(argc, argv);
-  benchmark::Initialize(&argc, argv);
-  benchmark::AddCustomContext("crosswind_version", CROSSWIND_VERSION_STRING);
-  benchmark::AddCustomContext("crosswind_git", CROSSWIND_GIT_HASH);
-  benchmark::AddCustomContext("kokkos_version", std::to_string(KOKKOS_VERSION));
-  benchmark::AddCustomContext("kokkos_execution_space", Kokkos::DefaultExecutionSpace::name());
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+CROSSWIND_BENCHMARK_MAIN()

@@ -46,6 +46,20 @@ inline std::array<double, 3> potential(double x, double y, double z) {
           0.7 * std::sin(y + 1.7) + 0.8 * std::cos(x + 0.4) + 0.2 * std::sin(x - z + 1.3)};
 }
 
+/// Copies host mirrors of u, v, w to the device and fills their periodic ghosts.
+template <class Host>
+void upload_with_ghosts(const Grid& grid, const Velocity& vel, const Host& hu, const Host& hv, const Host& hw) {
+  Kokkos::deep_copy(vel.u, hu);
+  Kokkos::deep_copy(vel.v, hv);
+  Kokkos::deep_copy(vel.w, hw);
+  const crosswind::grid::LocalHalo<> halo(grid);
+  Kokkos::DefaultExecutionSpace exec;
+  halo.exchange<crosswind::grid::FaceX>(exec, vel.u);
+  halo.exchange<crosswind::grid::FaceY>(exec, vel.v);
+  halo.exchange<crosswind::grid::FaceZ>(exec, vel.w);
+  exec.fence();
+}
+
 /// u = curl A on the staggered grid, with A on the cell edges: exactly (to round-off)
 /// divergence-free in every cell, on any rectilinear grid. Interior points set, ghosts by halo.
 inline Velocity divergence_free_field(const Grid& grid) {
@@ -74,15 +88,7 @@ inline Velocity divergence_free_field(const Grid& grid) {
           hw(i + g, j + g, k + g) =
               (A2(i + 1, j, k) - A2(i, j, k)) / W(0, i) - (A1(i, j + 1, k) - A1(i, j, k)) / W(1, j);
       }
-  Kokkos::deep_copy(vel.u, hu);
-  Kokkos::deep_copy(vel.v, hv);
-  Kokkos::deep_copy(vel.w, hw);
-  const crosswind::grid::LocalHalo<> halo(grid);
-  Kokkos::DefaultExecutionSpace exec;
-  halo.exchange<crosswind::grid::FaceX>(exec, vel.u);
-  halo.exchange<crosswind::grid::FaceY>(exec, vel.v);
-  halo.exchange<crosswind::grid::FaceZ>(exec, vel.w);
-  exec.fence();
+  upload_with_ghosts(grid, vel, hu, hv, hw);
   return vel;
 }
 
@@ -102,15 +108,7 @@ inline Velocity sampled_field(const Grid& grid, const std::function<std::array<d
         if (i < nx && k < nz) hv(I, J, K) = f(m.centres[0](I), m.nodes[1](J), m.centres[2](K))[1];
         if (i < nx && j < ny) hw(I, J, K) = f(m.centres[0](I), m.centres[1](J), m.nodes[2](K))[2];
       }
-  Kokkos::deep_copy(vel.u, hu);
-  Kokkos::deep_copy(vel.v, hv);
-  Kokkos::deep_copy(vel.w, hw);
-  const crosswind::grid::LocalHalo<> halo(grid);
-  Kokkos::DefaultExecutionSpace exec;
-  halo.exchange<crosswind::grid::FaceX>(exec, vel.u);
-  halo.exchange<crosswind::grid::FaceY>(exec, vel.v);
-  halo.exchange<crosswind::grid::FaceZ>(exec, vel.w);
-  exec.fence();
+  upload_with_ghosts(grid, vel, hu, hv, hw);
   return vel;
 }
 
