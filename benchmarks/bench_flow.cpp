@@ -1,10 +1,13 @@
 // bench_flow: the flow kernels against the machine's memory bandwidth.
 //   build/bin/bench_flow [--benchmark_filter=REGEX]
 // Each benchmark times its kernel between fences (manual time) and reports bytes/s from the
-// bytes the kernel must move at the least (each array read or written once per cell), so
-// its distance from the STREAM-like triad's bandwidth can be read off. Periodic cubes.
+// bytes the kernel must move at the least (each array read or written once per cell, 8 B a
+// double; ghosts, metrics and write-allocate traffic not counted), so its distance from the
+// STREAM-like triad's bandwidth can be read off. Items = cells. Periodic cubes.
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <string>
 
 #include <Kokkos_Core.hpp>
@@ -15,6 +18,7 @@
 #include <crosswind/config.hpp>
 #include <crosswind/flow/convection.hpp>
 #include <crosswind/flow/les_solver.hpp>
+#include <crosswind/flow/sgs.hpp>
 #include <crosswind/grid.hpp>
 #include <crosswind/poisson.hpp>
 
@@ -41,10 +45,36 @@ void timed(benchmark::State& state, Body&& body) {
   }
 }
 
+// Bytes per cell counted for bytes/s: what the kernel must move at the least.
 void counters(benchmark::State& state, double cells, double bytes_per_cell) {
-  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * cells * bytes_per_cell));
-  state.counters["cells/s"] = benchmark::Counter(state.iterations() * cells, benchmark::Counter::kIsRate);
-  state.counters["bytes_per_cell"] = bytes_per_cell;
+  state.SetBytesProcessed(static_cast<int64_t>(static_cast<double>(state.iterations()) * cells * bytes_per_cell));
+  state.SetItemsProcessed(static_cast<int64_t>(static_cast<double>(state.iterations()) * cells));
+  state.counters["cells/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * cells, benchmark::Counter::kIsRate);
+  state.counters["moved_bytes_per_cell"] = bytes_per_cell;
+}
+
+// Net bytes allocated through Kokkos while `make` runs (Kokkos Tools allocation callbacks,
+// the same on 3.4 and 4.x): all the memory an object built there holds in Views.
+std::int64_t tracked_bytes = 0;
+bool tracking = false;
+void on_allocate(Kokkos_Profiling_SpaceHandle, const char*, const void*, uint64_t size) {
+  if (tracking) tracked_bytes += static_cast<std::int64_t>(size);
+}
+void on_deallocate(Kokkos_Profiling_SpaceHandle, const char*, const void*, uint64_t size) {
+  if (tracking) tracked_bytes -= static_cast<std::int64_t>(size);
+}
+template <class Make>
+auto allocated_while(Make&& make, std::int64_t& bytes) {
+  Kokkos::Tools::Experimental::set_allocate_data_callback(on_allocate);
+  Kokkos::Tools::Experimental::set_deallocate_data_callback(on_deallocate);
+  tracked_bytes = 0;
+  tracking = true;
+  auto object = make();
+  tracking = false;
+  Kokkos::Tools::Experimental::set_allocate_data_callback(nullptr);
+  Kokkos::Tools::Experimental::set_deallocate_data_callback(nullptr);
+  bytes = tracked_bytes;
+  return object;
 }
 
 // STREAM triad a = b + s c: 3 arrays of 8 bytes (the write-allocate read a CPU adds is not counted).
@@ -78,6 +108,29 @@ void BM_ConvectiveTerm(benchmark::State& state) {
   counters(state, grid.cell_count(), 48.0);
 }
 
+// Viscous term: reads u, v, w, nu_t and writes Du, Dv, Dw (56 B/cell).
+void BM_ViscousTerm(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto grid = periodic_cube(n, 1);
+  const cw::grid::StaggeredFields<double, Mem> f(grid), d(grid);
+  fill_taylor_green(f);
+  Kokkos::deep_copy(f.nu_t, 1.0e-4);
+  const Exec exec;
+  timed(state, [&] { cw::flow::viscous_term(exec, grid, 1.0e-3, f.nu_t, f.u, f.v, f.w, d.u, d.v, d.w); });
+  counters(state, grid.cell_count(), 56.0);
+}
+
+// Smagorinsky eddy viscosity: reads u, v, w, writes nu_t (32 B/cell).
+void BM_EddyViscosity(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const auto grid = periodic_cube(n, 1);
+  const cw::grid::StaggeredFields<double, Mem> f(grid);
+  fill_taylor_green(f);
+  const Exec exec;
+  timed(state, [&] { cw::flow::sgs::eddy_viscosity(exec, grid, cw::flow::sgs::Smagorinsky<>{}, f.u, f.v, f.w, f.nu_t); });
+  counters(state, grid.cell_count(), 32.0);
+}
+
 // Divergence: reads u, v, w, writes div (32 B/cell).
 void BM_Divergence(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -91,47 +144,113 @@ void BM_Divergence(benchmark::State& state) {
   counters(state, grid.cell_count(), 32.0);
 }
 
-// One multigrid V-cycle (the pressure preconditioner); bytes not counted: it is a chain of
-// small kernels over the levels, reported in cells/s.
-void BM_VCycle(benchmark::State& state) {
+// Gradient correction (u, v, w) -= s G phi, phi's halo included: reads phi, u, v, w and
+// writes u, v, w (56 B/cell).
+void BM_GradientCorrection(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const auto grid = periodic_cube(n, 1);
-  const cw::poisson::MultigridPreconditioner<Mem> mg(grid, cw::poisson::PoissonBoundary::for_grid(grid));
+  const cw::grid::StaggeredFields<double, Mem> f(grid);
+  fill_taylor_green(f);
+  const cw::poisson::Projection<Mem> projection(grid, cw::poisson::PoissonBoundary::for_grid(grid));
+  auto phi = cw::grid::make_field<cw::grid::Cell>(grid, "bench::phi");
+  Kokkos::deep_copy(phi, 1.0e-3);
+  const Exec exec;
+  timed(state, [&] { projection.correct(exec, phi, 1.0e-3, f.u, f.v, f.w); });
+  counters(state, grid.cell_count(), 56.0);
+}
+
+// The V-cycle of a periodic cube with the line or the point smoother.
+cw::poisson::MultigridPreconditioner<Mem> multigrid(const cw::grid::RectilinearGrid<Mem>& grid, bool line) {
+  cw::poisson::MultigridParams params;
+  params.smoother = line ? cw::poisson::Smoother::line : cw::poisson::Smoother::point;
+  return cw::poisson::MultigridPreconditioner<Mem>(grid, cw::poisson::PoissonBoundary::for_grid(grid), params);
+}
+
+// One smoothing sweep of the V-cycle on the finest level, halo exchanges included. Point
+// (red-black): reads b and x, writes x (24 B/cell). Line (zebra, x then y then z): the same
+// once per direction (72 B/cell; the Thomas work arrays, written and read back, not counted).
+void BM_SmootherSweep(benchmark::State& state) {
+  const bool line = state.range(1) != 0;
+  const auto grid = periodic_cube(static_cast<int>(state.range(0)), 1);
+  const auto mg = multigrid(grid, line);
+  auto b = cw::grid::make_field<cw::grid::Cell>(grid, "bench::b");
+  auto x = cw::grid::make_field<cw::grid::Cell>(grid, "bench::x");
+  Kokkos::deep_copy(b, 1.0e-3);
+  const Exec exec;
+  timed(state, [&] { mg.smooth(exec, 0, b, x, 1, false); });
+  state.SetLabel(line ? "line" : "point");
+  counters(state, grid.cell_count(), line ? 72.0 : 24.0);
+}
+
+// One multigrid V-cycle (the pressure preconditioner): a chain of kernels over the levels,
+// reported in cells/s (bytes not counted).
+void BM_VCycle(benchmark::State& state) {
+  const bool line = state.range(1) != 0;
+  const auto grid = periodic_cube(static_cast<int>(state.range(0)), 1);
+  const auto mg = multigrid(grid, line);
   auto r = cw::grid::make_field<cw::grid::Cell>(grid, "bench::r");
   auto z = cw::grid::make_field<cw::grid::Cell>(grid, "bench::z");
   Kokkos::deep_copy(r, 1.0e-3);
   const Exec exec;
   timed(state, [&] { mg.apply(exec, r, z); });
+  state.SetLabel(line ? "line" : "point");
   counters(state, grid.cell_count(), 0.0);
 }
 
-// The full LES step (Central2 + NoModel, pressure to 1e-6 relative from a warm start).
+// The full LES step, pressure to 1e-6 relative (the SMAC increment from 0, with the pressure
+// carried from step to step), on a Taylor-Green vortex. range(1): 1 line smoother (the
+// default), 0 point. Counters: cells, ns_per_cell_step, bytes_per_cell (all memory the solver
+// holds in Views / cells: net Kokkos allocations during its construction, tracked with the
+// Kokkos Tools allocation callbacks), poisson_iterations per step.
+template <class Scheme, class Model>
 void BM_LesStep(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const auto grid = periodic_cube(n, 1);
+  const bool line = state.range(1) != 0;
+  const auto grid = periodic_cube(n, Scheme::stencil_half_width);
   cw::flow::LesParams params;
   params.nu = 1.0e-3;
   params.poisson.relative_tolerance = 1.0e-6;
-  cw::flow::LesSolver<cw::flow::convection::Central2> les(grid, params);
-  les.set_velocity([](double x, double y, double) { return std::sin(x) * std::cos(y); },
-                   [](double x, double y, double) { return -std::cos(x) * std::sin(y); },
-                   [](double, double, double) { return 0.0; });
-  les.step(1.0e-3);
-  timed(state, [&] { les.step(1.0e-3); });
-  counters(state, grid.cell_count(), 0.0);
+  params.poisson.multigrid.smoother = line ? cw::poisson::Smoother::line : cw::poisson::Smoother::point;
+  std::int64_t bytes = 0;
+  auto les = allocated_while(
+      [&] { return std::make_unique<cw::flow::LesSolver<Scheme, Model>>(grid, params, Scheme{}, Model{}); }, bytes);
+  les->set_velocity([](double x, double y, double) { return std::sin(x) * std::cos(y); },
+                    [](double x, double y, double) { return -std::cos(x) * std::sin(y); },
+                    [](double, double, double) { return 0.0; });
+  les->step(1.0e-3);
+  long iterations = 0;
+  timed(state, [&] { iterations += les->step(1.0e-3).poisson.iterations; });
+  const double cells = static_cast<double>(grid.cell_count());
+  counters(state, cells, 0.0);
+  state.SetLabel(line ? "line" : "point");
+  state.counters["cells"] = cells;
+  state.counters["bytes_per_cell"] = static_cast<double>(bytes) / cells;
+  state.counters["poisson_iterations"] = static_cast<double>(iterations) / static_cast<double>(state.iterations());
   // time / (iterations x cells), in ns: the inverse of a rate of (iterations x cells / 1e9).
-  state.counters["ns_per_cell_step"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(grid.cell_count()) * 1.0e-9,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_cell_step"] = benchmark::Counter(static_cast<double>(state.iterations()) * cells * 1.0e-9,
+                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+
+using Central2 = cw::flow::convection::Central2;
+using KK3 = cw::flow::convection::KawamuraKuwahara3;
+using Blended = cw::flow::convection::Blended<Central2, cw::flow::convection::Upwind1>;
+using NoModel = cw::flow::sgs::NoModel;
+using Smagorinsky = cw::flow::sgs::Smagorinsky<>;
 
 } // namespace
 
+#define CROSSWIND_SIZES ->Arg(32)->Arg(64)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_StreamTriad)->Arg(1 << 24)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_ConvectiveTerm, cw::flow::convection::Central2)->Arg(64)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_ConvectiveTerm, cw::flow::convection::KawamuraKuwahara3)->Arg(64)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Divergence)->Arg(64)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_VCycle)->Arg(64)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LesStep)->Arg(32)->Arg(64)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ConvectiveTerm, Central2) CROSSWIND_SIZES;
+BENCHMARK_TEMPLATE(BM_ConvectiveTerm, KK3) CROSSWIND_SIZES;
+BENCHMARK_TEMPLATE(BM_ConvectiveTerm, Blended) CROSSWIND_SIZES;
+BENCHMARK(BM_ViscousTerm) CROSSWIND_SIZES;
+BENCHMARK(BM_EddyViscosity) CROSSWIND_SIZES;
+BENCHMARK(BM_Divergence) CROSSWIND_SIZES;
+BENCHMARK(BM_GradientCorrection) CROSSWIND_SIZES;
+BENCHMARK(BM_SmootherSweep)->ArgsProduct({{32, 64, 128}, {1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VCycle)->ArgsProduct({{32, 64, 128}, {1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_LesStep, Central2, NoModel)->ArgsProduct({{32, 64, 128}, {1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_LesStep, Blended, Smagorinsky)->ArgsProduct({{32, 64, 128}, {1}})->UseManualTime()->Unit(benchmark::kMillisecond);
 
 CROSSWIND_BENCHMARK_MAIN()

@@ -1,1 +1,2 @@
 crosswind_add_test(test_les_verification SOURCES test_les_verification.cpp LABELS verification)
+crosswind_add_test(test_les_boundaries SOURCES test_les_boundaries.cpp LABELS verification)

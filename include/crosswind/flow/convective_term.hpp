@@ -32,6 +32,7 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <crosswind/core/detail/cell_loop.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/flow/convection/convection_contract.hpp>
 #include <crosswind/grid/location.hpp>
@@ -144,8 +145,7 @@ void launch_convective_term(const Exec& exec, const grid::RectilinearGrid<Memory
       grid.centres(2), grid.widths(0), grid.widths(1), grid.widths(2), g};
   static const char* labels[3] = {"crosswind::flow::convective_term_u", "crosswind::flow::convective_term_v",
                                   "crosswind::flow::convective_term_w"};
-  Kokkos::parallel_for(labels[C], Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {0, 0, 0}, {n[0], n[1], n[2]}),
-                       kernel);
+  crosswind::detail::for_each_cell(labels[C], exec, crosswind::detail::CellBox{{0, 0, 0}, {n[0], n[1], n[2]}}, kernel);
 }
 
 } // namespace detail

@@ -28,6 +28,7 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <crosswind/core/detail/cell_loop.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/grid/location.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
@@ -113,8 +114,7 @@ void launch_viscous_term(const Exec& exec, const grid::RectilinearGrid<MemorySpa
       grid.widths(2), g};
   static const char* labels[3] = {"crosswind::flow::viscous_term_u", "crosswind::flow::viscous_term_v",
                                   "crosswind::flow::viscous_term_w"};
-  Kokkos::parallel_for(labels[C], Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {0, 0, 0}, {n[0], n[1], n[2]}),
-                       kernel);
+  crosswind::detail::for_each_cell(labels[C], exec, crosswind::detail::CellBox{{0, 0, 0}, {n[0], n[1], n[2]}}, kernel);
 }
 
 } // namespace detail

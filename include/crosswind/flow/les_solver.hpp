@@ -1,33 +1,46 @@
 #pragma once
 /// \file les_solver.hpp
-/// \brief The LES time step on a fully periodic box: Adams–Bashforth 2 for the explicit
-/// terms and the SMAC projection (increment form) for the pressure.
+/// \brief The LES time step on a box with periodic, wall, inflow and outflow faces:
+/// Adams–Bashforth 2 for the explicit terms and the SMAC projection (increment form) for
+/// the pressure.
 ///
 /// One step from u^n, p^n to u^{n+1}, p^{n+1} (dt_old: the previous step):
-///   1. ghosts of u, v, w, p (halo); ν_t from the SGS policy, its ghosts;
+///   1. ghosts of u, v, w at t^n (periodic halo, then the boundary conditions of
+///      boundary/boundary_conditions.hpp), of p; ν_t from the SGS policy, its ghosts;
 ///   2. R^n = −C(u^n) + D(u^n) + f, with C the convective term (convective_term.hpp), D the
 ///      viscous term (diffusion.hpp) and f a uniform body force (the hook for a moving frame);
-///   3. predictor with variable-step AB2 and the old pressure gradient:
+///   3. outflow faces: the convective update of their normal velocity, from u^n;
+///   4. predictor with variable-step AB2 and the old pressure gradient, on every face that
+///      is not a non-periodic boundary face:
 ///        u* = u^n + dt [ (1 + dt/(2 dt_old)) R^n − dt/(2 dt_old) R^{n−1} − G p^n ];
 ///      the first step (and the first after set_velocity) is forward Euler: u* = u^n + dt (R^n − G p^n);
-///   4. SMAC increment: L φ = D u* / dt with the all-periodic Poisson operator, solved by
-///      multigrid-preconditioned CG (φ from 0); u^{n+1} = u* − dt G φ; p^{n+1} = p^n + φ.
-/// G, D, L are those of poisson/projection.hpp, so D u^{n+1} = dt (residual of the solve).
-/// In a periodic box the velocity is the same as with the non-incremental form (G p^n is
-/// removed by the projection); the increment form keeps φ = O(dt) and the pressure
+///   5. the normal velocity of the wall and Dirichlet faces at t^{n+1}, then the global
+///      mass-flux correction, so the boundary fluxes balance;
+///   6. SMAC increment: L φ = D u* / dt, Neumann on every non-periodic face (the normal
+///      velocity there is already that of t^{n+1}), solved by multigrid-preconditioned CG
+///      from φ = 0; u^{n+1} = u* − dt G φ (boundary faces untouched: G φ = 0 there);
+///      p^{n+1} = p^n + φ; ghosts at t^{n+1}.
+/// G, D, L are those of poisson/projection.hpp, so D u^{n+1} = dt (residual of the solve),
+/// next to the boundaries too. The increment form keeps φ = O(dt) and the pressure
 /// continuous in time.
 ///
 /// All fields and work arrays are allocated in the constructor; `step` allocates nothing.
-/// `step` launches on `exec` and blocks on the Poisson solve's and the divergence's
-/// reductions.
+/// `step` launches on `exec` and blocks on the reductions (the Poisson solve's, the
+/// divergence's, and one per outflow or Dirichlet face for the fluxes).
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <Kokkos_Core.hpp>
 
 #include <crosswind/core/error.hpp>
 #include <crosswind/core/kokkos_compat.hpp>
+#include <crosswind/flow/boundary/boundary_conditions.hpp>
+#include <crosswind/flow/boundary/box_boundary.hpp>
+#include <crosswind/flow/boundary/uniform_inflow.hpp>
+#include <crosswind/flow/convection/convection_contract.hpp>
 #include <crosswind/flow/convective_term.hpp>
 #include <crosswind/flow/diffusion.hpp>
 #include <crosswind/flow/sgs/eddy_viscosity.hpp>
@@ -47,6 +60,7 @@ struct StepStatus {
   poisson::SolveStatus poisson;           ///< the pressure-increment solve
   double max_divergence = 0.0;            ///< max |D u^{n+1}| over the cells after the correction [1/s]
   double max_divergence_predictor = 0.0;  ///< max |D u*| before it [1/s]
+  double boundary_imbalance = 0.0;        ///< net outward boundary flux removed by the mass-flux correction [m³/s]
 };
 
 /// Physical and numerical parameters of the LES solver.
@@ -56,33 +70,53 @@ struct LesParams {
   poisson::SolverParams poisson{};                 ///< of the pressure solve
 };
 
-/// \brief LES of incompressible flow on a fully periodic rectilinear grid.
+/// \brief LES of incompressible flow on a rectilinear grid.
 /// \tparam Convection a convection scheme (convection_contract.hpp)
-/// \tparam Sgs        an SGS model without wall distance (sgs_contract.hpp)
-template <class Convection, class Sgs = sgs::NoModel, class MemSpace = Kokkos::DefaultExecutionSpace::memory_space>
+/// \tparam Sgs        an SGS model (sgs_contract.hpp); one that needs a wall distance gets
+///                    the distance to the nearest no-slip face of the box, which
+///                    `set_wall_distance` may replace (e.g. by an immersed body's)
+/// \tparam Inflow     the velocity of the Dirichlet faces (boundary/inflow_contract.hpp)
+template <class Convection, class Sgs = sgs::NoModel, class Inflow = UniformInflow,
+          class MemSpace = Kokkos::DefaultExecutionSpace::memory_space>
 class LesSolver {
 public:
   using memory_space = MemSpace;
   using grid_type = grid::RectilinearGrid<MemSpace>;
   using fields_type = grid::StaggeredFields<double, MemSpace>;
   using field_type = grid::Field<double, MemSpace>;
+  using boundary_type = BoundaryConditions<Inflow, MemSpace>;
 
+  /// A box whose non-periodic faces are stationary no-slip walls.
   LesSolver(const grid_type& grid, const LesParams& params, const Convection& scheme = {}, const Sgs& model = {})
-      : grid_(check_grid(grid)),
+      : LesSolver(grid, BoxBoundary::for_grid(grid), params, scheme, model) {}
+
+  /// \param boundary the condition on each face (periodic exactly on the grid's periodic axes)
+  /// \param inflow   the velocity of the Dirichlet faces
+  LesSolver(const grid_type& grid, const BoxBoundary& boundary, const LesParams& params, const Convection& scheme = {},
+            const Sgs& model = {}, const Inflow& inflow = {})
+      : grid_(grid),
         params_(params),
         scheme_(scheme),
         model_(model),
         fields_(grid),
         halo_(grid),
-        boundary_(poisson::PoissonBoundary::for_grid(grid)),
-        cg_(grid, boundary_, params.poisson),
-        projection_(grid, boundary_),
+        bc_(grid, boundary, inflow),
+        pressure_boundary_(boundary.pressure()),
+        cg_(grid, pressure_boundary_, params.poisson),
+        projection_(grid, pressure_boundary_),
         phi_(grid::make_field<grid::Cell>(grid, "flow::les_phi")),
         rhs_(grid::make_field<grid::Cell>(grid, "flow::les_rhs")),
         div_(grid::make_field<grid::Cell>(grid, "flow::les_div")) {
     CROSSWIND_REQUIRE(params.nu >= 0.0 && std::isfinite(params.nu), "les: nu must be finite and >= 0, got {}",
                       params.nu);
-    static_assert(!Sgs::needs_wall_distance, "LesSolver: the periodic solver has no walls for this SGS model");
+    static_assert(convection::check_valid_convection_scheme<Convection>());
+    CROSSWIND_REQUIRE(grid.ghosts() >= Convection::stencil_half_width,
+                      "les: the {} scheme needs {} ghost layers, the grid has {}", Convection::name,
+                      Convection::stencil_half_width, grid.ghosts());
+    if constexpr (Sgs::needs_wall_distance) {
+      wall_ = grid::make_field<grid::Cell>(grid, "flow::les_wall_distance");
+      fill_box_wall_distance();
+    }
     rhs_now_[0] = grid::make_field<grid::FaceX>(grid, "flow::les_R_u");
     rhs_now_[1] = grid::make_field<grid::FaceY>(grid, "flow::les_R_v");
     rhs_now_[2] = grid::make_field<grid::FaceZ>(grid, "flow::les_R_w");
@@ -107,6 +141,16 @@ public:
   long steps() const { return steps_; }
   /// Sets the uniform body force f (e.g. the frame acceleration of a moving frame).
   void set_body_force(const std::array<double, 3>& f) { params_.body_force = f; }
+  const boundary_type& boundary() const { return bc_; }
+  /// Replaces the inflow of the Dirichlet faces (from the next ghost fill on).
+  void set_inflow(const Inflow& inflow) { bc_.set_inflow(inflow); }
+  /// The wall distance the SGS model reads (a Cell field; empty when the model needs none).
+  const field_type& wall_distance() const { return wall_; }
+  /// Replaces the wall distance by `distance` (a Cell field on this grid, ghosts included).
+  void set_wall_distance(const field_type& distance) {
+    static_assert(Sgs::needs_wall_distance, "les: this SGS model reads no wall distance");
+    Kokkos::deep_copy(wall_, distance);
+  }
 
   /// \brief Samples u, v, w from host functors f(x, y, z) at the face centres, fills the
   /// ghosts, sets p = 0, t = 0 and restarts AB2 (the next step is forward Euler). The field
@@ -118,11 +162,22 @@ public:
     sample<grid::FaceZ>(fields_.w, fw);
     Kokkos::deep_copy(fields_.p, 0.0);
     const typename MemSpace::execution_space exec;
-    fill_velocity_ghosts(exec);
+    bc_.set_normal_velocity(exec, fields_.u, fields_.v, fields_.w, 0.0);
+    fill_velocity_ghosts(exec, 0.0);
     exec.fence();
     time_ = 0.0;
     steps_ = 0;
     dt_old_ = 0.0;
+  }
+
+  /// \brief Samples p from a host functor f(x, y, z) at the cell centres (e.g. a known
+  /// initial pressure, so the first step's increment stays O(dt)); fills its ghosts.
+  template <class FP>
+  void set_pressure(const FP& fp) {
+    sample<grid::Cell>(fields_.p, fp);
+    const typename MemSpace::execution_space exec;
+    fill_cell_ghosts(exec, fields_.p);
+    exec.fence();
   }
 
   /// \brief Advances by dt [s]; returns the Poisson status and the divergences.
@@ -131,14 +186,19 @@ public:
     CROSSWIND_REQUIRE(dt > 0.0 && std::isfinite(dt), "les: time step must be positive, got {}", dt);
     auto& f = fields_;
     // 1. ghosts, eddy viscosity
-    fill_velocity_ghosts(exec);
-    halo_.template exchange<grid::Cell>(exec, f.p);
-    sgs::eddy_viscosity(exec, grid_, model_, f.u, f.v, f.w, f.nu_t);
-    halo_.template exchange<grid::Cell>(exec, f.nu_t);
+    fill_velocity_ghosts(exec, time_);
+    fill_cell_ghosts(exec, f.p);
+    if constexpr (Sgs::needs_wall_distance)
+      sgs::eddy_viscosity(exec, grid_, model_, f.u, f.v, f.w, wall_, f.nu_t);
+    else
+      sgs::eddy_viscosity(exec, grid_, model_, f.u, f.v, f.w, f.nu_t);
+    fill_cell_ghosts(exec, f.nu_t);
     // 2. R^n = -C + D + f (C into rhs_now_, D into visc_)
     convective_term(exec, grid_, scheme_, f.u, f.v, f.w, rhs_now_[0], rhs_now_[1], rhs_now_[2]);
     viscous_term(exec, grid_, params_.nu, f.nu_t, f.u, f.v, f.w, visc_[0], visc_[1], visc_[2]);
-    // 3. AB2 predictor (forward Euler on the first step)
+    // 3. outflow faces, from u^n
+    bc_.advance_outflow(exec, f.u, f.v, f.w, dt);
+    // 4. AB2 predictor (forward Euler on the first step)
     double a = 1.0, b = 0.0;
     if (steps_ > 0) {
       const double r = dt / (2.0 * dt_old_);
@@ -148,8 +208,11 @@ public:
     predictor<0>(exec, f.u, dt, a, b);
     predictor<1>(exec, f.v, dt, a, b);
     predictor<2>(exec, f.w, dt, a, b);
-    // 4. SMAC increment
+    // 5. boundary normal velocity at t^{n+1}, fluxes balanced
     StepStatus status;
+    bc_.set_normal_velocity(exec, f.u, f.v, f.w, time_ + dt);
+    status.boundary_imbalance = bc_.correct_mass_flux(exec, f.u, f.v, f.w);
+    // 6. SMAC increment
     projection_.divergence(exec, f.u, f.v, f.w, div_);
     status.max_divergence_predictor = max_abs(exec, div_);
     scaled_copy(exec, div_, 1.0 / dt, rhs_);
@@ -157,7 +220,8 @@ public:
     status.poisson = cg_.solve(exec, rhs_, phi_);
     projection_.correct(exec, phi_, dt, f.u, f.v, f.w);
     scaled_copy(exec, phi_, 1.0, f.p, true);
-    fill_velocity_ghosts(exec);
+    fill_velocity_ghosts(exec, time_ + dt);
+    fill_cell_ghosts(exec, f.p);
     projection_.divergence(exec, f.u, f.v, f.w, div_);
     status.max_divergence = max_abs(exec, div_);
     time_ += dt;
@@ -191,17 +255,27 @@ public:
   // The members below launch kernels; they are public only because CUDA's extended lambdas
   // may not sit in private member functions. Not part of the interface.
   template <class Exec>
-  void fill_velocity_ghosts(const Exec& exec) const {
+  void fill_velocity_ghosts(const Exec& exec, double t) const {
     halo_.template exchange<grid::FaceX>(exec, fields_.u);
     halo_.template exchange<grid::FaceY>(exec, fields_.v);
     halo_.template exchange<grid::FaceZ>(exec, fields_.w);
+    bc_.fill_velocity_ghosts(exec, fields_.u, fields_.v, fields_.w, t);
+  }
+
+  template <class Exec>
+  void fill_cell_ghosts(const Exec& exec, const field_type& q) const {
+    halo_.template exchange<grid::Cell>(exec, q);
+    bc_.fill_cell_ghosts(exec, q);
   }
 
   template <int C, class Exec>
   void predictor(const Exec& exec, const field_type& q, double dt, double a, double b) {
     const int g = grid_.ghosts();
-    int hi[3] = {g + grid_.cells(0), g + grid_.cells(1), g + grid_.cells(2)};
-    hi[C] += 1;
+    int lo[3] = {g, g, g}, hi[3] = {g + grid_.cells(0), g + grid_.cells(1), g + grid_.cells(2)};
+    if (grid_.periodic(C))
+      hi[C] += 1;  // face n, the image of face 0
+    else
+      lo[C] += 1;  // faces 1 … n−1: the boundary faces get their condition afterwards
     const auto R = rhs_now_[C], Rold = rhs_old_[C], Dv = visc_[C];
     const auto p = fields_.p;
     const auto xc = grid_.centres(C);
@@ -209,7 +283,7 @@ public:
     static const char* labels[3] = {"crosswind::flow::LesSolver::predictor_u", "crosswind::flow::LesSolver::predictor_v",
                                     "crosswind::flow::LesSolver::predictor_w"};
     Kokkos::parallel_for(
-        labels[C], Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {g, g, g}, {hi[0], hi[1], hi[2]}),
+        labels[C], Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}),
         KOKKOS_LAMBDA(const int i, const int j, const int k) {
           const int s = C == 0 ? i : (C == 1 ? j : k);
           const int im = C == 0 ? i - 1 : i, jm = C == 1 ? j - 1 : j, km = C == 2 ? k - 1 : k;
@@ -276,11 +350,30 @@ public:
   }
 
 private:
-  static const grid_type& check_grid(const grid_type& grid) {
-    for (int d = 0; d < 3; ++d)
-      CROSSWIND_REQUIRE(grid.periodic(d), "les: this first solver needs a fully periodic box; axis {} is not periodic",
-                        d);
-    return grid;
+  // Distance from each cell centre (ghosts included) to the nearest no-slip face plane of
+  // the box; 1e30 m when there is none.
+  void fill_box_wall_distance() {
+    auto h = Kokkos::create_mirror_view(wall_);
+    const auto& box = bc_.boundary();
+    std::array<std::vector<double>, 3> xc;
+    for (int d = 0; d < 3; ++d) {
+      auto c = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grid_.centres(d));
+      xc[d].assign(c.data(), c.data() + c.extent(0));
+    }
+    for (std::size_t k = 0; k < h.extent(2); ++k)
+      for (std::size_t j = 0; j < h.extent(1); ++j)
+        for (std::size_t i = 0; i < h.extent(0); ++i) {
+          const double x[3] = {xc[0][i], xc[1][j], xc[2][k]};
+          double dist = 1e30;
+          for (int f = 0; f < 6; ++f) {
+            if (box.kind(f) != FaceKind::no_slip) continue;
+            const grid::Axis& a = grid_.axis(f / 2);
+            const double plane = f % 2 ? a.node(a.cells()) : a.node(0);
+            dist = std::min(dist, std::abs(x[f / 2] - plane));
+          }
+          h(i, j, k) = dist;
+        }
+    Kokkos::deep_copy(wall_, h);
   }
 
   template <class Location, class F>
@@ -305,10 +398,11 @@ private:
   Sgs model_;
   fields_type fields_;
   grid::LocalHalo<MemSpace> halo_;
-  poisson::PoissonBoundary boundary_;
+  boundary_type bc_;
+  poisson::PoissonBoundary pressure_boundary_;
   poisson::ConjugateGradient<MemSpace> cg_;
   poisson::Projection<MemSpace> projection_;
-  field_type phi_, rhs_, div_;
+  field_type phi_, rhs_, div_, wall_;
   field_type rhs_now_[3], rhs_old_[3], visc_[3];
   double min_width_[3]{};
   double time_ = 0.0, dt_old_ = 0.0;

@@ -25,6 +25,7 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <crosswind/core/detail/cell_loop.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
 #include <crosswind/grid/staggered_fields.hpp>
@@ -106,25 +107,25 @@ public:
       while (status.iterations < params_.max_iterations) {
         op_.apply(exec, p, q);
         const double alpha = rz / op_.dot(exec, p, q);
-        update(exec, phi, p, r, q, alpha);
+        const double rr = update(exec, phi, p, r, q, alpha);
         ++status.iterations;
-        r_norm = op_.norm(exec, r);
+        r_norm = rr > 0.0 ? std::sqrt(rr) : 0.0;
         status.relative_residual = r_norm / f_norm;
         if (status.relative_residual <= tol) break;
         precondition(exec, singular);
         double rz_new = 0.0, zq = 0.0;
-        Kokkos::parallel_reduce(
-            "crosswind::poisson::ConjugateGradient::dots", op_.interior(exec),
+        crosswind::detail::sum2_cells(
+            "crosswind::poisson::ConjugateGradient::dots", exec, op_.interior_box(),
             KOKKOS_LAMBDA(const int i, const int j, const int k, double& a, double& b) {
               const double v = st.volume(i, j, k);
               a += v * r(i, j, k) * z(i, j, k);
               b += v * z(i, j, k) * q(i, j, k);
             },
-            Kokkos::Sum<double>(rz_new), Kokkos::Sum<double>(zq));
+            rz_new, zq);
         const double beta = -alpha * zq / rz;
         rz = rz_new;
-        Kokkos::parallel_for(
-            "crosswind::poisson::ConjugateGradient::direction", op_.interior(exec),
+        crosswind::detail::for_each_cell(
+            "crosswind::poisson::ConjugateGradient::direction", exec, op_.interior_box(),
             KOKKOS_LAMBDA(const int i, const int j, const int k) { p(i, j, k) = z(i, j, k) + beta * p(i, j, k); });
       }
     }
@@ -148,19 +149,23 @@ public:
 
   template <class Exec>
   void axpy(const Exec& exec, const field_type& y, double a, const field_type& x) const {
-    Kokkos::parallel_for(
-        "crosswind::poisson::ConjugateGradient::axpy", op_.interior(exec),
+    crosswind::detail::for_each_cell(
+        "crosswind::poisson::ConjugateGradient::axpy", exec, op_.interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k) { y(i, j, k) += a * x(i, j, k); });
   }
 
+  // phi += alpha p, r -= alpha q, and returns <r, r> of the updated r (one pass; blocks).
   template <class Exec>
-  void update(const Exec& exec, const field_type& phi, const field_type& p, const field_type& r, const field_type& q,
-              double alpha) const {
-    Kokkos::parallel_for(
-        "crosswind::poisson::ConjugateGradient::update", op_.interior(exec),
-        KOKKOS_LAMBDA(const int i, const int j, const int k) {
+  double update(const Exec& exec, const field_type& phi, const field_type& p, const field_type& r,
+                const field_type& q, double alpha) const {
+    const auto st = op_.stencil();
+    return crosswind::detail::sum_cells(
+        "crosswind::poisson::ConjugateGradient::update", exec, op_.interior_box(),
+        KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
           phi(i, j, k) += alpha * p(i, j, k);
-          r(i, j, k) -= alpha * q(i, j, k);
+          const double rn = r(i, j, k) - alpha * q(i, j, k);
+          r(i, j, k) = rn;
+          acc += st.volume(i, j, k) * rn * rn;
         });
   }
 

@@ -41,8 +41,10 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <crosswind/core/detail/cell_loop.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/grid/axis.hpp>
+#include <crosswind/grid/halo_exchange.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
 #include <crosswind/poisson/poisson_operator.hpp>
 
@@ -102,6 +104,7 @@ public:
       levels_.push_back(std::make_unique<Level>(coarse, boundary, static_cast<int>(levels_.size())));
       build_transfer(fine, *levels_.back(), halve, boundary);
     }
+    if (levels_.size() == 1) levels_[0]->b = grid::make_field<grid::Cell>(grid, "poisson::mg_b_0");
     int n_max = 1;
     for (int d = 0; d < 3; ++d) n_max = std::max(n_max, levels_.back()->grid.cells(d));
     coarsest_sweeps_ = params.coarsest_sweeps > 0 ? params.coarsest_sweeps : std::clamp(2 * n_max * n_max, 20, 2000);
@@ -130,6 +133,13 @@ public:
   template <class Exec>
   void smooth(const Exec& exec, int l, const field_type& b, const field_type& x, int sweeps, bool reverse) const {
     const Level& lv = *levels_[static_cast<std::size_t>(l)];
+    if (sweeps > 0 && lv.grid.cell_count() <= serial_cells) {
+      // A tiny level (the coarsest, with its many sweeps): all sweeps in one kernel of one
+      // work item, the same updates in the same order; otherwise each half-sweep and its
+      // halo exchange would be two kernel launches on a handful of cells.
+      serial_smooth(exec, lv, b, x, sweeps, reverse);
+      return;
+    }
     for (int s = 0; s < sweeps; ++s) {
       if (params_.smoother == Smoother::point) {
         half_sweep(exec, lv, b, x, reverse ? 1 : 0);
@@ -151,7 +161,7 @@ private:
   struct Level {
     grid_type grid;
     operator_type op;
-    field_type x, b, r;  // x, b unused on level 0 (the caller's z, r stand in)
+    field_type x, b, r;  // x, b not allocated on level 0 (the caller's z, r stand in)
     field_type t;        // line-solve work (with r, free while smoothing)
     // Transfer to the next coarser level, along each axis (sized by this level's cells):
     // prolongation reads coarse cells own[s], nb[s] with weights w_own[s], w_nb[s].
@@ -162,8 +172,10 @@ private:
     Level(const grid_type& g, const PoissonBoundary& boundary, int index)
         : grid(g),
           op(g, boundary),
-          x(grid::make_field<grid::Cell>(g, "poisson::mg_x_" + std::to_string(index))),
-          b(grid::make_field<grid::Cell>(g, "poisson::mg_b_" + std::to_string(index))),
+          // Level 0 solves for the caller's z with the caller's r: it needs no x, b of its own
+          // (b is added in the constructor when level 0 is also the coarsest).
+          x(index == 0 ? field_type() : grid::make_field<grid::Cell>(g, "poisson::mg_x_" + std::to_string(index))),
+          b(index == 0 ? field_type() : grid::make_field<grid::Cell>(g, "poisson::mg_b_" + std::to_string(index))),
           r(grid::make_field<grid::Cell>(g, "poisson::mg_r_" + std::to_string(index))),
           t(grid::make_field<grid::Cell>(g, "poisson::mg_t_" + std::to_string(index))) {}
   };
@@ -254,9 +266,9 @@ public:
     lv.op.fill_ghosts(exec, x);
     const auto st = lv.op.stencil();
     const int g = st.g, nx = st.n[0];
-    Kokkos::parallel_for(
-        "crosswind::poisson::Multigrid::gauss_seidel",
-        Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {0, g, g}, {(nx + 1) / 2, g + st.n[1], g + st.n[2]}),
+    crosswind::detail::for_each_cell(
+        "crosswind::poisson::Multigrid::gauss_seidel", exec,
+        crosswind::detail::CellBox{{0, g, g}, {(nx + 1) / 2, g + st.n[1], g + st.n[2]}},
         KOKKOS_LAMBDA(const int ih, const int j, const int k) {
           const int i = g + 2 * ih + ((j + k + colour) & 1);  // i + j + k - 3g has the colour's parity
           if (i >= g + nx) return;
@@ -271,45 +283,236 @@ public:
   static void line_sweep(const Exec& exec, const Level& lv, const field_type& b, const field_type& x, int d,
                          int colour) {
     lv.op.fill_ghosts(exec, x);
-    const auto st = lv.op.stencil();
-    const auto cp = lv.t, dp = lv.r;
+    if constexpr (crosswind::detail::is_host_exec_v<Exec>) {
+      // On the host, the lines along y and z are solved a plane at a time, all the lines
+      // of the colour in it together: the inner loop runs along x over every other line
+      // (vectorised, neighbouring cache lines) instead of one line down a stride of a plane.
+      if (d == 0) return line_sweep_planes_x(exec, lv, b, x, colour);
+      if (d == 1) return line_sweep_planes<1>(exec, lv, b, x, colour);
+      if (d == 2) return line_sweep_planes<2>(exec, lv, b, x, colour);
+    }
+    line_sweep_lines(exec, lv, b, x, d, colour);
+  }
+
+  // Line (p1, 2 h2 + parity) of the colour along d: the Thomas algorithm, cp and dp as work.
+  KOKKOS_INLINE_FUNCTION static void solve_line(const detail::Stencil<MemorySpace>& st, const field_type& b,
+                                                const field_type& x, const field_type& cp, const field_type& dp, int d,
+                                                int colour, int p1, int h2) {
     const int g = st.g, n = st.n[d];
     const int e1 = d == 0 ? 1 : 0, e2 = d == 2 ? 1 : 2;  // the two other axes
-    const int m1 = st.n[e1], m2 = (st.n[e2] + 1) / 2;
+      const int p2 = 2 * h2 + ((p1 + colour) & 1);
+      if (p2 >= st.n[e2]) return;
+      int c[3];
+      c[e1] = p1 + g;
+      c[e2] = p2 + g;
+      const double* lo = st.lo[d].data();
+      const double* hi = st.hi[d].data();
+      // Forward elimination: cp = sup / m, dp = (rhs - sub dp_prev) / m.
+      double cp_prev = 0.0, dp_prev = 0.0;
+      for (int s = g; s < g + n; ++s) {
+        c[d] = s;
+        const int i = c[0], j = c[1], k = c[2];
+        double rhs = st.off_diagonal(x, i, j, k) - st.off_diagonal_along(x, i, j, k, d) - b(i, j, k);
+        const double sub = s > g ? -lo[s] : 0.0, sup = s < g + n - 1 ? -hi[s] : 0.0;
+        if (s == g && lo[s] != 0.0) rhs += lo[s] * (d == 0 ? x(i - 1, j, k) : (d == 1 ? x(i, j - 1, k) : x(i, j, k - 1)));
+        if (s == g + n - 1 && hi[s] != 0.0)
+          rhs += hi[s] * (d == 0 ? x(i + 1, j, k) : (d == 1 ? x(i, j + 1, k) : x(i, j, k + 1)));
+        const double m = st.diagonal(i, j, k) - sub * cp_prev;
+        const double inv = 1.0 / m;  // one division: cp = sup / m, dp = (rhs - sub dp_prev) / m
+        cp_prev = sup * inv;
+        dp_prev = (rhs - sub * dp_prev) * inv;
+        cp(i, j, k) = cp_prev;
+        dp(i, j, k) = dp_prev;
+      }
+      // Back substitution.
+      double next = 0.0;
+      for (int s = g + n - 1; s >= g; --s) {
+        c[d] = s;
+        const int i = c[0], j = c[1], k = c[2];
+        next = dp(i, j, k) - cp(i, j, k) * next;
+        x(i, j, k) = next;
+      }
+  }
+
+  // Levels with at most this many cells are smoothed in one kernel (serial_smooth).
+  static constexpr long serial_cells = 512;
+
+  template <class Exec>
+  void serial_smooth(const Exec& exec, const Level& lv, const field_type& b, const field_type& x, int sweeps,
+                     bool reverse) const {
+    typename grid::LocalHalo<MemorySpace>::template Wrap<field_type> halo;
+    halo.f = x;
+    halo.g = lv.op.ghosts();
+    for (int d = 0; d < 3; ++d) {
+      halo.n[d] = lv.op.cells(d);
+      halo.e[d] = static_cast<int>(x.extent(d));
+      halo.periodic[d] = lv.op.periodic(d) ? 1 : 0;
+    }
+    const auto st = lv.op.stencil();
+    const auto cp = lv.t, dp = lv.r;
+    const bool point = params_.smoother == Smoother::point;
     Kokkos::parallel_for(
-        "crosswind::poisson::Multigrid::line_gauss_seidel",
-        Kokkos::MDRangePolicy<Exec, Kokkos::Rank<2>>(exec, {0, 0}, {m1, m2}),
-        KOKKOS_LAMBDA(const int p1, const int h2) {
-          const int p2 = 2 * h2 + ((p1 + colour) & 1);
-          if (p2 >= st.n[e2]) return;
-          int c[3];
-          c[e1] = p1 + g;
-          c[e2] = p2 + g;
-          const double* lo = st.lo[d].data();
-          const double* hi = st.hi[d].data();
-          // Forward elimination: cp = sup / m, dp = (rhs - sub dp_prev) / m.
-          double cp_prev = 0.0, dp_prev = 0.0;
-          for (int s = g; s < g + n; ++s) {
-            c[d] = s;
-            const int i = c[0], j = c[1], k = c[2];
-            double rhs = st.off_diagonal(x, i, j, k) - st.off_diagonal_along(x, i, j, k, d) - b(i, j, k);
-            const double sub = s > g ? -lo[s] : 0.0, sup = s < g + n - 1 ? -hi[s] : 0.0;
-            if (s == g && lo[s] != 0.0) rhs += lo[s] * (d == 0 ? x(i - 1, j, k) : (d == 1 ? x(i, j - 1, k) : x(i, j, k - 1)));
-            if (s == g + n - 1 && hi[s] != 0.0)
-              rhs += hi[s] * (d == 0 ? x(i + 1, j, k) : (d == 1 ? x(i, j + 1, k) : x(i, j, k + 1)));
-            const double m = st.diagonal(i, j, k) - sub * cp_prev;
-            cp_prev = sup / m;
-            dp_prev = (rhs - sub * dp_prev) / m;
-            cp(i, j, k) = cp_prev;
-            dp(i, j, k) = dp_prev;
+        "crosswind::poisson::Multigrid::serial_smooth", Kokkos::RangePolicy<Exec>(exec, 0, 1), KOKKOS_LAMBDA(const int) {
+          auto fill = [&]() {
+            for (int k = 0; k < halo.e[2]; ++k)
+              for (int j = 0; j < halo.e[1]; ++j)
+                for (int i = 0; i < halo.e[0]; ++i) halo(i, j, k);
+          };
+          const int g = st.g;
+          for (int sw = 0; sw < sweeps; ++sw) {
+            if (point) {
+              for (int h = 0; h < 2; ++h) {
+                const int colour = reverse ? 1 - h : h;
+                fill();
+                for (int k = g; k < g + st.n[2]; ++k)
+                  for (int j = g; j < g + st.n[1]; ++j)
+                    for (int ih = 0; ih < (st.n[0] + 1) / 2; ++ih) {
+                      const int i = g + 2 * ih + ((j + k + colour) & 1);
+                      if (i >= g + st.n[0]) continue;
+                      x(i, j, k) = (st.off_diagonal(x, i, j, k) - b(i, j, k)) / st.diagonal(i, j, k);
+                    }
+              }
+            } else {
+              for (int a = 0; a < 3; ++a) {
+                const int d = reverse ? 2 - a : a;
+                const int e1 = d == 0 ? 1 : 0, e2 = d == 2 ? 1 : 2;
+                for (int h = 0; h < 2; ++h) {
+                  const int colour = reverse ? 1 - h : h;
+                  fill();
+                  for (int h2 = 0; h2 < (st.n[e2] + 1) / 2; ++h2)
+                    for (int p1 = 0; p1 < st.n[e1]; ++p1) solve_line(st, b, x, cp, dp, d, colour, p1, h2);
+                }
+              }
+            }
           }
-          // Back substitution.
-          double next = 0.0;
+        });
+  }
+
+  // One work item per line (the device path, and the x lines on the host).
+  template <class Exec>
+  static void line_sweep_lines(const Exec& exec, const Level& lv, const field_type& b, const field_type& x, int d,
+                               int colour) {
+    const auto st = lv.op.stencil();
+    const auto cp = lv.t, dp = lv.r;
+    const int e1 = d == 0 ? 1 : 0, e2 = d == 2 ? 1 : 2;  // the two other axes
+    const int m1 = st.n[e1], m2 = (st.n[e2] + 1) / 2;
+    auto body = KOKKOS_LAMBDA(const int p1, const int h2) { solve_line(st, b, x, cp, dp, d, colour, p1, h2); };
+    if constexpr (crosswind::detail::is_host_exec_v<Exec>) {
+      Kokkos::parallel_for("crosswind::poisson::Multigrid::line_gauss_seidel", Kokkos::RangePolicy<Exec>(exec, 0, m1 * m2),
+                           KOKKOS_LAMBDA(const int line) { body(line % m1, line / m1); });
+    } else {
+      // p1 fastest: for lines along y and z it is i, so neighbouring threads read neighbouring cells.
+      Kokkos::parallel_for(
+          "crosswind::poisson::Multigrid::line_gauss_seidel",
+          Kokkos::MDRangePolicy<Exec, Kokkos::Rank<2, Kokkos::Iterate::Left, Kokkos::Iterate::Left>>(exec, {0, 0},
+                                                                                                     {m1, m2}),
+          body);
+    }
+  }
+
+  // Host: the lines along x of one colour, a z plane per work item. The Thomas recurrence
+  // is sequential along a line (a division's latency per cell); the inner loop runs
+  // across the plane's lines of the colour (every other y), independent recurrences that
+  // the core overlaps. The same arithmetic as the line kernel, up to the order of the
+  // additions of the right-hand side.
+  template <class Exec>
+  static void line_sweep_planes_x(const Exec& exec, const Level& lv, const field_type& b, const field_type& x,
+                                  int colour) {
+    const auto st = lv.op.stencil();
+    const auto cp = lv.t, dp = lv.r;
+    const int g = st.g, n = st.n[0], ny = st.n[1];
+    Kokkos::parallel_for(
+        "crosswind::poisson::Multigrid::line_gauss_seidel_planes_x", Kokkos::RangePolicy<Exec>(exec, 0, st.n[2]),
+        KOKKOS_LAMBDA(const int pk) {
+          const int k = pk + g;
+          // Lines (j, k) of the colour: (j - g) + pk has the colour's parity.
+          const int j0 = g + ((pk + colour) & 1);
+          const double* lo = st.lo[0].data();
+          const double* hi = st.hi[0].data();
+          const double* cy = st.centre[1].data();
+          const double* ly = st.lo[1].data();
+          const double* hy = st.hi[1].data();
+          const double cz = st.centre[2](k), lz = st.lo[2](k), hz = st.hi[2](k);
+          for (int s = g; s < g + n; ++s) {
+            const double sub = s > g ? -lo[s] : 0.0, sup = s < g + n - 1 ? -hi[s] : 0.0;
+            const double lo_end = s == g ? lo[s] : 0.0, hi_end = s == g + n - 1 ? hi[s] : 0.0;
+            const double cx = st.centre[0](s);
+            for (int j = j0; j < g + ny; j += 2) {
+              double rhs = (ly[j] != 0.0 ? ly[j] * x(s, j - 1, k) : 0.0) + (hy[j] != 0.0 ? hy[j] * x(s, j + 1, k) : 0.0) +
+                           (lz != 0.0 ? lz * x(s, j, k - 1) : 0.0) + (hz != 0.0 ? hz * x(s, j, k + 1) : 0.0) - b(s, j, k);
+              rhs += lo_end != 0.0 ? lo_end * x(s - 1, j, k) : 0.0;
+              rhs += hi_end != 0.0 ? hi_end * x(s + 1, j, k) : 0.0;
+              const double cp_prev = s > g ? cp(s - 1, j, k) : 0.0;
+              const double dp_prev = s > g ? dp(s - 1, j, k) : 0.0;
+              const double m = (cx + cy[j] + cz) - sub * cp_prev;
+              const double inv = 1.0 / m;
+              cp(s, j, k) = sup * inv;
+              dp(s, j, k) = (rhs - sub * dp_prev) * inv;
+            }
+          }
+          for (int j = j0; j < g + ny; j += 2) {
+            double next = 0.0;
+            for (int s = g + n - 1; s >= g; --s) {
+              next = dp(s, j, k) - cp(s, j, k) * next;
+              x(s, j, k) = next;
+            }
+          }
+        });
+  }
+
+  // Host: the lines along D (1: y, 2: z) of one colour, a plane (fixed index along the
+  // third axis E) per work item, vectorised along x. The same arithmetic as the line
+  // kernel, up to the order of the additions of the right-hand side.
+  template <int D, class Exec>
+  static void line_sweep_planes(const Exec& exec, const Level& lv, const field_type& b, const field_type& x,
+                                int colour) {
+    constexpr int E = D == 1 ? 2 : 1;
+    const auto st = lv.op.stencil();
+    const auto cp = lv.t, dp = lv.r;
+    const int g = st.g, n = st.n[D], nx = st.n[0];
+    Kokkos::parallel_for(
+        "crosswind::poisson::Multigrid::line_gauss_seidel_planes", Kokkos::RangePolicy<Exec>(exec, 0, st.n[E]),
+        KOKKOS_LAMBDA(const int pe) {
+          const int e = pe + g;
+          // Lines (i, e) of the colour: (i - g) + pe has the colour's parity.
+          const int i0 = g + ((pe + colour) & 1);
+          const double* lo = st.lo[D].data();
+          const double* hi = st.hi[D].data();
+          const double* cx = st.centre[0].data();
+          const double* lx = st.lo[0].data();
+          const double* hx = st.hi[0].data();
+          const double ce = st.centre[E](e), le = st.lo[E](e), he = st.hi[E](e);
+          auto at = [&](const field_type& f, int i, int s, int t) -> double& {
+            // s along D, t along E
+            return D == 1 ? f(i, s, t) : f(i, t, s);
+          };
+          for (int s = g; s < g + n; ++s) {
+            const double sub = s > g ? -lo[s] : 0.0, sup = s < g + n - 1 ? -hi[s] : 0.0;
+            const double lo_end = s == g ? lo[s] : 0.0, hi_end = s == g + n - 1 ? hi[s] : 0.0;
+            const double cd = st.centre[D](s);
+            CROSSWIND_SIMD
+            for (int i = i0; i < g + nx; i += 2) {
+              const double xm = at(x, i - 1, s, e), xp = at(x, i + 1, s, e);
+              const double em = at(x, i, s, e - 1), ep = at(x, i, s, e + 1);
+              const double dm = at(x, i, s - 1, e), dpl = at(x, i, s + 1, e);
+              double rhs = (lx[i] != 0.0 ? lx[i] * xm : 0.0) + (hx[i] != 0.0 ? hx[i] * xp : 0.0) +
+                           (le != 0.0 ? le * em : 0.0) + (he != 0.0 ? he * ep : 0.0) - at(b, i, s, e);
+              rhs += lo_end != 0.0 ? lo_end * dm : 0.0;
+              rhs += hi_end != 0.0 ? hi_end * dpl : 0.0;
+              const double cp_prev = s > g ? at(cp, i, s - 1, e) : 0.0;
+              const double dp_prev = s > g ? at(dp, i, s - 1, e) : 0.0;
+              const double m = (cx[i] + (D == 1 ? cd : ce) + (D == 1 ? ce : cd)) - sub * cp_prev;
+              const double inv = 1.0 / m;
+              at(cp, i, s, e) = sup * inv;
+              at(dp, i, s, e) = (rhs - sub * dp_prev) * inv;
+            }
+          }
           for (int s = g + n - 1; s >= g; --s) {
-            c[d] = s;
-            const int i = c[0], j = c[1], k = c[2];
-            next = dp(i, j, k) - cp(i, j, k) * next;
-            x(i, j, k) = next;
+            CROSSWIND_SIMD
+            for (int i = i0; i < g + nx; i += 2) {
+              const double next = s < g + n - 1 ? at(x, i, s + 1, e) : 0.0;
+              at(x, i, s, e) = at(dp, i, s, e) - at(cp, i, s, e) * next;
+            }
           }
         });
   }
@@ -347,8 +550,8 @@ public:
     const auto b = coarse.b;
     const int gf = sf.g, gc = sc.g;
     const int hx = fine.halved[0] ? 2 : 1, hy = fine.halved[1] ? 2 : 1, hz = fine.halved[2] ? 2 : 1;
-    Kokkos::parallel_for(
-        "crosswind::poisson::Multigrid::restrict", coarse.op.interior(exec),
+    crosswind::detail::for_each_cell(
+        "crosswind::poisson::Multigrid::restrict", exec, coarse.op.interior_box(),
         KOKKOS_LAMBDA(const int I, const int J, const int K) {
           const int i0 = (I - gc) * hx + gf, j0 = (J - gc) * hy + gf, k0 = (K - gc) * hz + gf;
           double s = 0.0;
@@ -369,8 +572,8 @@ public:
     const auto nx = fine.nb[0], ny = fine.nb[1], nz = fine.nb[2];
     const auto wox = fine.w_own[0], woy = fine.w_own[1], woz = fine.w_own[2];
     const auto wnx = fine.w_nb[0], wny = fine.w_nb[1], wnz = fine.w_nb[2];
-    Kokkos::parallel_for(
-        "crosswind::poisson::Multigrid::prolong", fine.op.interior(exec),
+    crosswind::detail::for_each_cell(
+        "crosswind::poisson::Multigrid::prolong", exec, fine.op.interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k) {
           const int ia = ox(i), ib = nx(i), ja = oy(j), jb = ny(j), ka = oz(k), kb = nz(k);
           const double ua = wox(i), ub = wnx(i), va = woy(j), vb = wny(j), ta = woz(k), tb = wnz(k);

@@ -27,6 +27,7 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <crosswind/core/detail/cell_loop.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/grid/halo_exchange.hpp>
 #include <crosswind/grid/location.hpp>
@@ -77,15 +78,19 @@ struct Stencil {
 
   template <class View>
   KOKKOS_INLINE_FUNCTION double off_diagonal(const View& p, int i, int j, int k) const {
-    // A zero coefficient (non-periodic boundary face) never reads the ghost, whatever it holds.
+    // A zero coefficient (non-periodic boundary face) never uses the ghost, whatever it
+    // holds (NaN included): the neighbour is read unconditionally (every array has a ghost
+    // layer, so the read is in bounds) and selected away, a form that vectorises.
     const double ax = lo[0](i), bx = hi[0](i), ay = lo[1](j), by = hi[1](j), az = lo[2](k), bz = hi[2](k);
+    const double pxm = p(i - 1, j, k), pxp = p(i + 1, j, k), pym = p(i, j - 1, k), pyp = p(i, j + 1, k),
+                 pzm = p(i, j, k - 1), pzp = p(i, j, k + 1);
     double s = 0.0;
-    if (ax != 0.0) s += ax * p(i - 1, j, k);
-    if (bx != 0.0) s += bx * p(i + 1, j, k);
-    if (ay != 0.0) s += ay * p(i, j - 1, k);
-    if (by != 0.0) s += by * p(i, j + 1, k);
-    if (az != 0.0) s += az * p(i, j, k - 1);
-    if (bz != 0.0) s += bz * p(i, j, k + 1);
+    s += ax != 0.0 ? ax * pxm : 0.0;
+    s += bx != 0.0 ? bx * pxp : 0.0;
+    s += ay != 0.0 ? ay * pym : 0.0;
+    s += by != 0.0 ? by * pyp : 0.0;
+    s += az != 0.0 ? az * pzm : 0.0;
+    s += bz != 0.0 ? bz * pzp : 0.0;
     return s;
   }
   /// The two off-diagonal terms along axis d alone.
@@ -166,10 +171,9 @@ public:
   void apply(const Exec& exec, const field_type& phi, const field_type& out) const {
     fill_ghosts(exec, phi);
     const auto st = st_;
-    Kokkos::parallel_for(
-        "crosswind::poisson::PoissonOperator::apply", interior(exec), KOKKOS_LAMBDA(const int i, const int j, const int k) {
-          out(i, j, k) = st.apply_at(phi, i, j, k);
-        });
+    crosswind::detail::for_each_cell(
+        "crosswind::poisson::PoissonOperator::apply", exec, interior_box(),
+        KOKKOS_LAMBDA(const int i, const int j, const int k) { out(i, j, k) = st.apply_at(phi, i, j, k); });
   }
   void apply(const field_type& phi, const field_type& out) const { apply(Kokkos::DefaultExecutionSpace(), phi, out); }
 
@@ -178,8 +182,8 @@ public:
   void residual(const Exec& exec, const field_type& rhs, const field_type& phi, const field_type& r) const {
     fill_ghosts(exec, phi);
     const auto st = st_;
-    Kokkos::parallel_for(
-        "crosswind::poisson::PoissonOperator::residual", interior(exec),
+    crosswind::detail::for_each_cell(
+        "crosswind::poisson::PoissonOperator::residual", exec, interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k) { r(i, j, k) = rhs(i, j, k) - st.apply_at(phi, i, j, k); });
   }
   void residual(const field_type& rhs, const field_type& phi, const field_type& r) const {
@@ -190,12 +194,11 @@ public:
   template <class Exec>
   double dot(const Exec& exec, const field_type& a, const field_type& b) const {
     const auto st = st_;
-    double s = 0.0;
-    Kokkos::parallel_reduce(
-        "crosswind::poisson::PoissonOperator::dot", interior(exec),
-        KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) { acc += st.volume(i, j, k) * a(i, j, k) * b(i, j, k); },
-        Kokkos::Sum<double>(s));
-    return s;
+    return crosswind::detail::sum_cells(
+        "crosswind::poisson::PoissonOperator::dot", exec, interior_box(),
+        KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
+          acc += st.volume(i, j, k) * a(i, j, k) * b(i, j, k);
+        });
   }
   /// Volume-weighted 2-norm sqrt(<a, a>) (blocks).
   template <class Exec>
@@ -207,23 +210,27 @@ public:
   template <class Exec>
   double mean(const Exec& exec, const field_type& a) const {
     const auto st = st_;
-    double s = 0.0;
-    Kokkos::parallel_reduce(
-        "crosswind::poisson::PoissonOperator::mean", interior(exec),
-        KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) { acc += st.volume(i, j, k) * a(i, j, k); },
-        Kokkos::Sum<double>(s));
+    const double s = crosswind::detail::sum_cells(
+        "crosswind::poisson::PoissonOperator::mean", exec, interior_box(),
+        KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) { acc += st.volume(i, j, k) * a(i, j, k); });
     return s / volume_;
   }
   /// a -= its volume-weighted mean (blocks for the mean).
   template <class Exec>
   void remove_mean(const Exec& exec, const field_type& a) const {
     const double m = mean(exec, a);
-    Kokkos::parallel_for(
-        "crosswind::poisson::PoissonOperator::remove_mean", interior(exec),
+    crosswind::detail::for_each_cell(
+        "crosswind::poisson::PoissonOperator::remove_mean", exec, interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k) { a(i, j, k) -= m; });
   }
   /// Total volume of the interior cells [m³].
   double volume() const { return volume_; }
+
+  /// The interior cells as a box of array indices (for crosswind::detail::for_each_cell).
+  crosswind::detail::CellBox interior_box() const {
+    const int g = st_.g;
+    return crosswind::detail::CellBox{{g, g, g}, {g + st_.n[0], g + st_.n[1], g + st_.n[2]}};
+  }
 
   /// The interior cells as an MDRange on `exec`.
   template <class Exec>

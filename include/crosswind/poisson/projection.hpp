@@ -14,6 +14,7 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <crosswind/core/detail/cell_loop.hpp>
 #include <crosswind/grid/halo_exchange.hpp>
 #include <crosswind/grid/location.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
@@ -43,8 +44,8 @@ public:
   void divergence(const Exec& exec, const field_type& u, const field_type& v, const field_type& w,
                   const field_type& div) const {
     const auto dx = widths_[0], dy = widths_[1], dz = widths_[2];
-    Kokkos::parallel_for(
-        "crosswind::poisson::Projection::divergence", op_.interior(exec),
+    crosswind::detail::for_each_cell(
+        "crosswind::poisson::Projection::divergence", exec, op_.interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k) {
           div(i, j, k) = (u(i + 1, j, k) - u(i, j, k)) / dx(i) + (v(i, j + 1, k) - v(i, j, k)) / dy(j) +
                          (w(i, j, k + 1) - w(i, j, k)) / dz(k);
@@ -74,22 +75,37 @@ public:
     const auto xc = centres_[D], dx = widths_[D];
     const int lo_kind = static_cast<int>(op_.boundary().lo[D]), hi_kind = static_cast<int>(op_.boundary().hi[D]);
     const int periodic = static_cast<int>(BoundaryKind::periodic), dirichlet = static_cast<int>(BoundaryKind::dirichlet);
-    Kokkos::parallel_for(
-        "crosswind::poisson::Projection::correct",
-        Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {g, g, g}, {hi[0], hi[1], hi[2]}),
-        KOKKOS_LAMBDA(const int i, const int j, const int k) {
+    crosswind::detail::CellBox box{{g, g, g}, {hi[0], hi[1], hi[2]}};
+    // The interior faces take the centred difference; the two boundary planes of a
+    // non-periodic axis take their condition, in a kernel of their own (so the main one
+    // has no branch and vectorises along i).
+    const bool periodic_axis = lo_kind == periodic;
+    if (!periodic_axis) {
+      box.lo[D] = g + 1;
+      box.hi[D] = g + n;
+    }
+    crosswind::detail::for_each_cell(
+        "crosswind::poisson::Projection::correct", exec, box, KOKKOS_LAMBDA(const int i, const int j, const int k) {
           const int s = D == 0 ? i : (D == 1 ? j : k);  // face s - g, between cells s - 1 and s
           const int im = D == 0 ? i - 1 : i, jm = D == 1 ? j - 1 : j, km = D == 2 ? k - 1 : k;
-          double grad = 0.0;
-          if (s == g && lo_kind != periodic) {
-            if (lo_kind == dirichlet) grad = phi(i, j, k) / (0.5 * dx(s));
-          } else if (s == g + n && hi_kind != periodic) {
-            if (hi_kind == dirichlet) grad = -phi(im, jm, km) / (0.5 * dx(s - 1));
-          } else {
-            grad = (phi(i, j, k) - phi(im, jm, km)) / (xc(s) - xc(s - 1));
-          }
-          f(i, j, k) -= scale * grad;
+          f(i, j, k) -= scale * ((phi(i, j, k) - phi(im, jm, km)) / (xc(s) - xc(s - 1)));
         });
+    if (periodic_axis) return;
+    for (int side = 0; side < 2; ++side) {
+      const int kind = side == 0 ? lo_kind : hi_kind;
+      if (kind != dirichlet) continue;  // Neumann: G = 0, the face velocity stays
+      crosswind::detail::CellBox face{{g, g, g}, {hi[0], hi[1], hi[2]}};
+      face.lo[D] = side == 0 ? g : g + n;
+      face.hi[D] = face.lo[D] + 1;
+      crosswind::detail::for_each_cell(
+          "crosswind::poisson::Projection::correct_boundary", exec, face,
+          KOKKOS_LAMBDA(const int i, const int j, const int k) {
+            const int s = D == 0 ? i : (D == 1 ? j : k);
+            const int im = D == 0 ? i - 1 : i, jm = D == 1 ? j - 1 : j, km = D == 2 ? k - 1 : k;
+            const double grad = s == g ? phi(i, j, k) / (0.5 * dx(s)) : -phi(im, jm, km) / (0.5 * dx(s - 1));
+            f(i, j, k) -= scale * grad;
+          });
+    }
   }
 
 private:

@@ -14,6 +14,7 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <crosswind/core/detail/cell_loop.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/core/kokkos_compat.hpp>
 #include <crosswind/flow/sgs/sgs_contract.hpp>
@@ -77,10 +78,9 @@ void launch_eddy_viscosity(const Exec& exec, const grid::RectilinearGrid<MemoryS
   EddyViscosityKernel<Model, FieldView, WallView, metric, HasWall> kernel{
       model, u, v, w, nu_t, wall, grid.centres(0), grid.centres(1), grid.centres(2), grid.widths(0), grid.widths(1),
       grid.widths(2), g};
-  Kokkos::parallel_for("crosswind::flow::sgs::eddy_viscosity",
-                       Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {0, 0, 0},
-                                                                    {grid.cells(0), grid.cells(1), grid.cells(2)}),
-                       kernel);
+  crosswind::detail::for_each_cell("crosswind::flow::sgs::eddy_viscosity", exec,
+                                   crosswind::detail::CellBox{{0, 0, 0}, {grid.cells(0), grid.cells(1), grid.cells(2)}},
+                                   kernel);
 }
 
 } // namespace detail

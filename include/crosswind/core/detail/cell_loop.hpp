@@ -1,0 +1,160 @@
+#pragma once
+/// \file cell_loop.hpp
+/// \brief Launch helpers for loops over a box of (i, j, k) cells of LayoutLeft fields.
+///
+/// On a host execution space (its memory space is HostSpace: Serial, OpenMP, Threads) the
+/// box is launched as a RangePolicy over the (j, k) lines, flattened, and each work item
+/// runs the whole i-line in an inner loop marked for vectorisation (`omp simd` where OpenMP
+/// is on, GCC's `ivdep` otherwise). That gives contiguous, vectorisable inner loops and a
+/// cheap static schedule; Kokkos 3.4's MDRangePolicy on OpenMP tiles the box, evaluates the
+/// functor through a per-point tile iteration and does not vectorise. On a device the box
+/// is a full MDRangePolicy<Rank<3>> with i the fastest index (Iterate::Left), so a warp
+/// runs along i (coalesced for LayoutLeft).
+///
+/// The functor is called as f(i, j, k) (f(i, j, k, acc...) for reductions) with the array
+/// indices themselves (the bounds are array indices, ghosts included where asked for).
+/// Functors must not carry dependencies between the i of one line (they run as SIMD lanes).
+/// Not part of the public interface.
+
+#include <array>
+#include <type_traits>
+
+#include <Kokkos_Core.hpp>
+
+#if defined(_OPENMP) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__)
+#define CROSSWIND_PRAGMA(x) _Pragma(#x)
+#define CROSSWIND_SIMD _Pragma("omp simd")
+#define CROSSWIND_SIMD_SUM(a) CROSSWIND_PRAGMA(omp simd reduction(+ : a))
+#define CROSSWIND_SIMD_SUM2(a, b) CROSSWIND_PRAGMA(omp simd reduction(+ : a, b))
+#define CROSSWIND_SIMD_MAX(a) CROSSWIND_PRAGMA(omp simd reduction(max : a))
+#elif defined(__GNUC__) && !defined(__clang__) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__)
+#define CROSSWIND_SIMD _Pragma("GCC ivdep")
+#define CROSSWIND_SIMD_SUM(a) _Pragma("GCC ivdep")
+#define CROSSWIND_SIMD_SUM2(a, b) _Pragma("GCC ivdep")
+#define CROSSWIND_SIMD_MAX(a)
+#else
+#define CROSSWIND_SIMD
+#define CROSSWIND_SIMD_SUM(a)
+#define CROSSWIND_SIMD_SUM2(a, b)
+#define CROSSWIND_SIMD_MAX(a)
+#endif
+
+namespace crosswind::detail {
+
+/// True for execution spaces that run on the host (their memory is HostSpace).
+template <class Exec>
+inline constexpr bool is_host_exec_v = std::is_same_v<typename Exec::memory_space, Kokkos::HostSpace>;
+
+/// The box [lo, hi) of array indices, per axis.
+struct CellBox {
+  std::array<int, 3> lo{0, 0, 0};
+  std::array<int, 3> hi{0, 0, 0};
+  bool empty() const { return hi[0] <= lo[0] || hi[1] <= lo[1] || hi[2] <= lo[2]; }
+};
+
+template <class F>
+struct LineLoop {
+  F f;
+  int i0, i1, j0, nj, k0;
+  KOKKOS_INLINE_FUNCTION void operator()(const int line) const {
+    const int j = j0 + line % nj, k = k0 + line / nj;
+    const int a = i0, b = i1;
+    CROSSWIND_SIMD
+    for (int i = a; i < b; ++i) f(i, j, k);
+  }
+};
+
+template <class F>
+struct LineSum {
+  F f;
+  int i0, i1, j0, nj, k0;
+  KOKKOS_INLINE_FUNCTION void operator()(const int line, double& acc) const {
+    const int j = j0 + line % nj, k = k0 + line / nj;
+    const int a = i0, b = i1;
+    double s = 0.0;
+    CROSSWIND_SIMD_SUM(s)
+    for (int i = a; i < b; ++i) f(i, j, k, s);
+    acc += s;
+  }
+};
+
+template <class F>
+struct LineSum2 {
+  F f;
+  int i0, i1, j0, nj, k0;
+  KOKKOS_INLINE_FUNCTION void operator()(const int line, double& acc0, double& acc1) const {
+    const int j = j0 + line % nj, k = k0 + line / nj;
+    const int a = i0, b = i1;
+    double s0 = 0.0, s1 = 0.0;
+    CROSSWIND_SIMD_SUM2(s0, s1)
+    for (int i = a; i < b; ++i) f(i, j, k, s0, s1);
+    acc0 += s0;
+    acc1 += s1;
+  }
+};
+
+template <class F>
+struct LineMax {
+  F f;
+  int i0, i1, j0, nj, k0;
+  KOKKOS_INLINE_FUNCTION void operator()(const int line, double& acc) const {
+    const int j = j0 + line % nj, k = k0 + line / nj;
+    const int a = i0, b = i1;
+    double m = acc;
+    CROSSWIND_SIMD_MAX(m)
+    for (int i = a; i < b; ++i) f(i, j, k, m);
+    if (m > acc) acc = m;
+  }
+};
+
+template <class Exec>
+Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3, Kokkos::Iterate::Left, Kokkos::Iterate::Left>> device_box(
+    const Exec& exec, const CellBox& box) {
+  return Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3, Kokkos::Iterate::Left, Kokkos::Iterate::Left>>(
+      exec, {box.lo[0], box.lo[1], box.lo[2]}, {box.hi[0], box.hi[1], box.hi[2]});
+}
+
+/// f(i, j, k) for every (i, j, k) of `box`; launches on `exec`, does not fence.
+template <class Exec, class F>
+void for_each_cell(const char* label, const Exec& exec, const CellBox& box, const F& f) {
+  if (box.empty()) return;
+  if constexpr (is_host_exec_v<Exec>) {
+    const int nj = box.hi[1] - box.lo[1], nk = box.hi[2] - box.lo[2];
+    Kokkos::parallel_for(label, Kokkos::RangePolicy<Exec>(exec, 0, nj * nk),
+                         LineLoop<F>{f, box.lo[0], box.hi[0], box.lo[1], nj, box.lo[2]});
+  } else {
+    Kokkos::parallel_for(label, device_box(exec, box), f);
+  }
+}
+
+/// Σ f(i, j, k, acc) over `box` (f adds its term to acc); blocks (returns a host value).
+template <class Exec, class F>
+double sum_cells(const char* label, const Exec& exec, const CellBox& box, const F& f) {
+  double s = 0.0;
+  if (box.empty()) return s;
+  if constexpr (is_host_exec_v<Exec>) {
+    const int nj = box.hi[1] - box.lo[1], nk = box.hi[2] - box.lo[2];
+    Kokkos::parallel_reduce(label, Kokkos::RangePolicy<Exec>(exec, 0, nj * nk),
+                            LineSum<F>{f, box.lo[0], box.hi[0], box.lo[1], nj, box.lo[2]}, Kokkos::Sum<double>(s));
+  } else {
+    Kokkos::parallel_reduce(label, device_box(exec, box), f, Kokkos::Sum<double>(s));
+  }
+  return s;
+}
+
+/// The two sums Σ f(i, j, k, a, b) over `box` in one pass; blocks.
+template <class Exec, class F>
+void sum2_cells(const char* label, const Exec& exec, const CellBox& box, const F& f, double& a, double& b) {
+  a = b = 0.0;
+  if (box.empty()) return;
+  if constexpr (is_host_exec_v<Exec>) {
+    const int nj = box.hi[1] - box.lo[1], nk = box.hi[2] - box.lo[2];
+    Kokkos::parallel_reduce(label, Kokkos::RangePolicy<Exec>(exec, 0, nj * nk),
+                            LineSum2<F>{f, box.lo[0], box.hi[0], box.lo[1], nj, box.lo[2]}, Kokkos::Sum<double>(a),
+                            Kokkos::Sum<double>(b));
+  } else {
+    Kokkos::parallel_reduce(label, device_box(exec, box), f, Kokkos::Sum<double>(a), Kokkos::Sum<double>(b));
+  }
+}
+
+} // namespace crosswind::detail
