@@ -52,7 +52,7 @@ TEST(RectilinearGrid, StaggeredFieldsHaveTheirExtentsAndLabels) {
 
 TEST(RectilinearGrid, RejectsTooFewCellsForTheGhosts) {
   const std::string what = crosswind::test::error_of([] {
-    RectilinearGrid<>({Axis::uniform(0, 1, 3), Axis::uniform(0, 1, 8), Axis::uniform(0, 1, 8)}, 2, {true, true, true});
+    RectilinearGrid<>({Axis::uniform(0, 1, 1), Axis::uniform(0, 1, 8), Axis::uniform(0, 1, 8)}, 2, {true, true, true});
   });
-  EXPECT_TRUE(crosswind::test::contains(what, "the x axis has 3 cells")) << what;
+  EXPECT_TRUE(crosswind::test::contains(what, "the x axis has 1 cells, fewer than the 2 ghost layers")) << what;
 }

@@ -17,6 +17,7 @@
 #include <crosswind/flow/les_solver.hpp>
 #include <crosswind/flow/sgs/no_model.hpp>
 #include <report.hpp>
+#include <test_support.hpp>
 
 using namespace crosswind;
 
@@ -295,4 +296,13 @@ TEST(LesBoundaryVerification, VortexLeavesThroughConvectiveOutflow) {
   crosswind::test::report("les_outflow_energy_ratio", e1 / e0);
   EXPECT_LT(e1 / e0, 0.01);
   EXPECT_LT(worst_balance, 1e-12);
+}
+
+// The solver needs 2g cells along every axis (the halo of the face fields and the mirrored
+// wall ghosts read that many interior points), although a grid itself may be thinner.
+TEST(LesBoundaryVerification, RejectsAxesThinnerThanTwiceTheGhosts) {
+  const Grid grid({grid::Axis::uniform(0, 1, 8), grid::Axis::uniform(0, 1, 8), grid::Axis::uniform(0, 1, 1)}, 1,
+                  {false, false, true});
+  const auto msg = test::error_of([&] { PlainSolver s(grid, flow::BoxBoundary::for_grid(grid), params(0.1, 1e-8)); });
+  EXPECT_TRUE(test::contains(msg, "the z axis has 1 cells, fewer than twice the 1 ghost layers")) << msg;
 }

@@ -1,2 +1,3 @@
 crosswind_add_test(test_poisson_unit SOURCES test_poisson_operator.cpp LABELS unit)
 crosswind_add_test(test_poisson_verification SOURCES test_poisson_verification.cpp LABELS verification)
+crosswind_add_test(test_multigrid_convergence SOURCES test_multigrid_convergence.cpp LABELS verification)

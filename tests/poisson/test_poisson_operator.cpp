@@ -128,12 +128,12 @@ TEST(PoissonProjection, DivergenceOfTheCorrectionIsTheOperator) {
 
 TEST(PoissonMultigrid, SemiCoarsensTheFineAxesFirst) {
   // dz = dx / 8: z alone is halved while its cells are more than 1.5 times finer than those
-  // of x and y (and while it can be), then x and y.
+  // of x and y, then all three, z collapsing to one cell, then x and y.
   const Grid grid({grid::Axis::uniform(0, 8, 16), grid::Axis::uniform(0, 8, 16), grid::Axis::uniform(0, 1, 16)}, 1,
                   {true, true, false});
   const poisson::MultigridPreconditioner<> mg(grid, PoissonBoundary::for_grid(grid));
   const std::vector<std::array<int, 3>> expected{{16, 16, 16}, {16, 16, 8}, {16, 16, 4}, {16, 16, 2},
-                                                 {8, 8, 2},    {4, 4, 2},   {2, 2, 2}};
+                                                 {8, 8, 1},    {4, 4, 1},   {2, 2, 1}};
   ASSERT_EQ(mg.levels(), static_cast<int>(expected.size()));
   for (int l = 0; l < mg.levels(); ++l) EXPECT_EQ(mg.level_cells(l), expected[static_cast<std::size_t>(l)]) << "level " << l;
   // An isotropic grid is halved along all axes at once.

@@ -113,6 +113,9 @@ public:
     CROSSWIND_REQUIRE(grid.ghosts() >= Convection::stencil_half_width,
                       "les: the {} scheme needs {} ghost layers, the grid has {}", Convection::name,
                       Convection::stencil_half_width, grid.ghosts());
+    for (int d = 0; d < 3; ++d)  // the halo of face fields and the mirrored wall ghosts read 2g interior points
+      CROSSWIND_REQUIRE(grid.cells(d) >= 2 * grid.ghosts(), "les: the {} axis has {} cells, fewer than twice the {} ghost layers",
+                        "xyz"[d], grid.cells(d), grid.ghosts());
     if constexpr (Sgs::needs_wall_distance) {
       wall_ = grid::make_field<grid::Cell>(grid, "flow::les_wall_distance");
       fill_box_wall_distance();

@@ -61,8 +61,9 @@ public:
   // low ghosts [0, g) take their value from s + n, the high ones [g + n, extent) from
   // s - n (for a face field along its own axis that includes face n, the image of face 0,
   // which keeps the two copies of that face identical). Every source is an interior point
-  // along the periodic axes (a periodic axis has at least 2g cells), so sources and
-  // targets never overlap.
+  // along the periodic axes, so sources and targets never overlap, when the axis has at
+  // least g cells (the grid checks it) for a cell field, and more than g for a face field
+  // along its own axis (the flow solver checks it).
   template <class View>
   struct Wrap {
     View f;

@@ -33,9 +33,11 @@ public:
     CROSSWIND_REQUIRE(ghosts >= 1, "grid: at least one ghost layer is needed, got {}", ghosts);
     static const char* names[3] = {"x", "y", "z"};
     for (int d = 0; d < 3; ++d) {
-      CROSSWIND_REQUIRE(axes_[d].cells() >= 2 * ghosts,
-                        "grid: the {} axis has {} cells, fewer than twice the {} ghost layers", names[d],
-                        axes_[d].cells(), ghosts);
+      // Ghost nodes mirror or wrap the first g nodes (and the halo copies g cells), so an
+      // axis needs g cells; solvers whose stencils need more check that themselves (a
+      // multigrid level may have a single cell across a thin axis).
+      CROSSWIND_REQUIRE(axes_[d].cells() >= ghosts, "grid: the {} axis has {} cells, fewer than the {} ghost layers",
+                        names[d], axes_[d].cells(), ghosts);
       build_metrics(d, names[d]);
     }
   }

@@ -23,7 +23,8 @@
 ///     colours swapped), the adjoint of the pre-smoother.
 ///
 /// Coarse levels. An axis is halved (coarse nodes = every other fine node, so a stretched
-/// axis coarsens into the same stretched axis) when its cell count is even and >= 4 and its
+/// axis coarsens into the same stretched axis) when its cell count is even and >= 4 (or 2,
+/// while another axis still has 4 or more: thin axes collapse to one cell) and its
 /// smallest cell width is at most `semicoarsening_ratio` (default 1.5) times the smallest
 /// width among the axes that can still be halved (semi-coarsening). Rationale: a point
 /// smoother damps the high frequencies only along the strongly coupled axes, those with the
@@ -183,11 +184,15 @@ private:
   bool choose_axes(const grid_type& g, std::array<bool, 3>& halve) const {
     double h[3], h_min = 0.0;
     bool any = false;
+    const int n_max = std::max({g.cells(0), g.cells(1), g.cells(2)});
     for (int d = 0; d < 3; ++d) {
       const grid::Axis& a = g.axis(d);
       h[d] = a.width(0);
       for (int i = 1; i < a.cells(); ++i) h[d] = std::min(h[d], a.width(i));
-      const bool can = a.cells() % 2 == 0 && a.cells() >= 4;
+      // 2 -> 1 cell only while another axis has 4 or more: a thin axis (one periodic layer
+      // of a 2-D case) is collapsed with the others instead of staying fine, strongly
+      // coupled and lagged by the smoother on every coarser level.
+      const bool can = a.cells() % 2 == 0 && (a.cells() >= 4 || (a.cells() == 2 && n_max >= 4));
       halve[d] = can;
       if (can) h_min = any ? std::min(h_min, h[d]) : h[d];
       any = any || can;

@@ -17,8 +17,9 @@
 ///
 /// In stencil form, (L phi)_i = a^-_i phi_{i-1} + a^+_i phi_{i+1} - c_i phi_i per axis, with
 /// a^-_i = 1 / (dx_i (xc_i - xc_{i-1})) (zero across a non-periodic boundary face) and
-/// c_i = a^-_i + a^+_i plus 2 / dx_i^2 for a Dirichlet face of cell i. V_i L is symmetric,
-/// so -L is symmetric positive (semi-)definite in the volume-weighted inner product
+/// c_i = a^-_i + a^+_i plus 2 / dx_i^2 for a Dirichlet face of cell i (a periodic axis of
+/// one cell, as on a coarse multigrid level of a thin box, couples a cell to itself: no
+/// terms). V_i L is symmetric, so -L is symmetric positive (semi-)definite in the volume-weighted inner product
 /// <a, b> = sum_i V_i a_i b_i, which is the one the solvers use.
 
 #include <array>
@@ -270,6 +271,7 @@ private:
         a_hi = 0.0;
         if (boundary_.hi[d] == BoundaryKind::dirichlet) c += 2.0 / (dx(s) * dx(s));
       }
+      if (n == 1 && boundary_.lo[d] == BoundaryKind::periodic) a_lo = a_hi = 0.0;  // coupled to itself: cancels
       c += a_lo + a_hi;
       hlo(s) = a_lo;
       hhi(s) = a_hi;
