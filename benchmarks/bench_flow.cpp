@@ -33,16 +33,20 @@ cw::grid::RectilinearGrid<Mem> periodic_cube(int n, int ghosts) {
   return cw::grid::RectilinearGrid<Mem>({a, a, a}, ghosts, {true, true, true});
 }
 
-// Times `body` (which launches kernels) between fences, per iteration.
+// Times `body` (which launches kernels) between fences, per iteration; returns the total [s].
 template <class Body>
-void timed(benchmark::State& state, Body&& body) {
+double timed(benchmark::State& state, Body&& body) {
+  double total = 0.0;
   for (auto _ : state) {
     Kokkos::fence();
     const auto t0 = std::chrono::steady_clock::now();
     body();
     Kokkos::fence();
-    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    state.SetIterationTime(t);
+    total += t;
   }
+  return total;
 }
 
 // Bytes per cell counted for bytes/s: what the kernel must move at the least.
@@ -197,11 +201,13 @@ void BM_VCycle(benchmark::State& state) {
   counters(state, grid.cell_count(), 0.0);
 }
 
-// The full LES step, pressure to 1e-6 relative (the SMAC increment from 0, with the pressure
-// carried from step to step), on a Taylor-Green vortex. range(1): 1 line smoother (the
-// default), 0 point. Counters: cells, ns_per_cell_step, bytes_per_cell (all memory the solver
-// holds in Views / cells: net Kokkos allocations during its construction, tracked with the
-// Kokkos Tools allocation callbacks), poisson_iterations per step.
+// The full LES step, pressure to 1e-6 relative, warm-started from the previous step's
+// increment (the solver's default), on the 3-D Taylor-Green vortex (u = sin x cos y cos z,
+// v = -cos x sin y cos z, w = 0, which becomes three-dimensional and nonlinear at once), at
+// CFL 0.3 after 10 untimed steps. range(1): 1 line smoother (the default), 0 point.
+// Counters: cells, ns_per_cell_step, bytes_per_cell (all memory the solver holds in Views /
+// cells: net Kokkos allocations during its construction, tracked with the Kokkos Tools
+// allocation callbacks), poisson_iterations per step.
 template <class Scheme, class Model>
 void BM_LesStep(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -214,21 +220,21 @@ void BM_LesStep(benchmark::State& state) {
   std::int64_t bytes = 0;
   auto les = allocated_while(
       [&] { return std::make_unique<cw::flow::LesSolver<Scheme, Model>>(grid, params, Scheme{}, Model{}); }, bytes);
-  les->set_velocity([](double x, double y, double) { return std::sin(x) * std::cos(y); },
-                    [](double x, double y, double) { return -std::cos(x) * std::sin(y); },
+  les->set_velocity([](double x, double y, double z) { return std::sin(x) * std::cos(y) * std::cos(z); },
+                    [](double x, double y, double z) { return -std::cos(x) * std::sin(y) * std::cos(z); },
                     [](double, double, double) { return 0.0; });
-  les->step(1.0e-3);
+  const double dt = les->max_stable_dt(0.3);
+  for (int s = 0; s < 10; ++s) les->step(dt);
   long iterations = 0;
-  timed(state, [&] { iterations += les->step(1.0e-3).poisson.iterations; });
+  const double seconds = timed(state, [&] { iterations += les->step(dt).poisson.iterations; });
   const double cells = static_cast<double>(grid.cell_count());
+  const double steps = static_cast<double>(state.iterations());
   counters(state, cells, 0.0);
   state.SetLabel(line ? "line" : "point");
   state.counters["cells"] = cells;
   state.counters["bytes_per_cell"] = static_cast<double>(bytes) / cells;
-  state.counters["poisson_iterations"] = static_cast<double>(iterations) / static_cast<double>(state.iterations());
-  // time / (iterations x cells), in ns: the inverse of a rate of (iterations x cells / 1e9).
-  state.counters["ns_per_cell_step"] = benchmark::Counter(static_cast<double>(state.iterations()) * cells * 1.0e-9,
-                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["poisson_iterations"] = static_cast<double>(iterations) / steps;
+  state.counters["ns_per_cell_step"] = seconds * 1.0e9 / (steps * cells);
 }
 
 using Central2 = cw::flow::convection::Central2;

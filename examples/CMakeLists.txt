@@ -1,3 +1,4 @@
 add_subdirectory(truck_gust)
 add_subdirectory(tire_table)
 add_subdirectory(fit_coefficients)
+add_subdirectory(crosswind_case)

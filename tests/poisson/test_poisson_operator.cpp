@@ -153,3 +153,26 @@ TEST(PoissonConjugateGradient, ZeroRhsGivesZeroAtOnce) {
   EXPECT_EQ(status.iterations, 0);
   EXPECT_EQ(max_abs(grid, phi), 0.0);
 }
+
+// A quasi-2-D channel (one periodic layer of 2 cells along z, Neumann walls): z collapses to
+// one cell with x and y, and coarsening stops while two axes keep 2 cells, so that no line
+// is left coupled along itself alone (singular with Neumann ends). The PCG then converges
+// in as many iterations as on the square box, and stays finite.
+TEST(PoissonMultigrid, ThinAxesCollapseWithoutSingularLines) {
+  const Grid grid({grid::Axis::uniform(0, 2, 32), grid::Axis::uniform(0, 1, 16), grid::Axis::uniform(0, 0.125, 2)}, 1,
+                  {false, false, true});
+  const auto boundary = PoissonBoundary::for_grid(grid);
+  const poisson::MultigridPreconditioner<> mg(grid, boundary);
+  const std::vector<std::array<int, 3>> expected{{32, 16, 2}, {16, 8, 1}, {8, 4, 1}, {4, 2, 1}, {2, 2, 1}};
+  ASSERT_EQ(mg.levels(), static_cast<int>(expected.size()));
+  for (int l = 0; l < mg.levels(); ++l) EXPECT_EQ(mg.level_cells(l), expected[static_cast<std::size_t>(l)]) << "level " << l;
+  poisson::SolverParams params;
+  params.relative_tolerance = 1e-10;
+  poisson::ConjugateGradient<> cg(grid, boundary, params);
+  const auto rhs = sample(grid, [](double x, double y, double) { return std::cos(3.1 * x) * std::sin(2.3 * y + 0.2); });
+  auto phi = grid::make_field<grid::Cell>(grid, "test::phi");
+  const auto st = cg.solve(Kokkos::DefaultExecutionSpace(), rhs, phi);
+  EXPECT_TRUE(st.converged);
+  EXPECT_TRUE(std::isfinite(st.relative_residual));
+  EXPECT_LE(st.iterations, 8);
+}

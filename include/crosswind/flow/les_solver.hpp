@@ -17,10 +17,11 @@
 ///   5. the normal velocity of the wall and Dirichlet faces at t^{n+1}, then the global
 ///      mass-flux correction, so the boundary fluxes balance;
 ///   6. SMAC increment: L φ = D u* / dt, Neumann on every non-periodic face (the normal
-///      velocity there is already that of t^{n+1}), solved by multigrid-preconditioned CG
-///      from φ = 0; u^{n+1} = u* − dt G φ (boundary faces untouched: G φ = 0 there);
-///      p^{n+1} = p^n + φ; ghosts at t^{n+1}.
-/// G, D, L are those of poisson/projection.hpp, so D u^{n+1} = dt (residual of the solve),
+///      velocity there is already that of t^{n+1}), solved for ψ = dt φ (L ψ = D u*, which
+///      saves a scaled copy) by multigrid-preconditioned CG, warm-started from the previous
+///      step's ψ times (dt/dt_old)² (ψ ≈ dt² ∂p/∂t); u^{n+1} = u* − G ψ (boundary faces
+///      untouched: G ψ = 0 there); p^{n+1} = p^n + ψ/dt; ghosts at t^{n+1}.
+/// G, D, L are those of poisson/projection.hpp, so D u^{n+1} = the residual of the solve,
 /// next to the boundaries too. The increment form keeps φ = O(dt) and the pressure
 /// continuous in time.
 ///
@@ -35,6 +36,7 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <crosswind/core/detail/cell_loop.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/core/kokkos_compat.hpp>
 #include <crosswind/flow/boundary/boundary_conditions.hpp>
@@ -68,6 +70,7 @@ struct LesParams {
   double nu = 0.0;                                 ///< molecular kinematic viscosity [m²/s] (>= 0)
   std::array<double, 3> body_force{0.0, 0.0, 0.0};  ///< uniform acceleration f [m/s²]
   poisson::SolverParams poisson{};                 ///< of the pressure solve
+  bool warm_start = true;  ///< start each pressure solve from the previous increment (scaled by (dt/dt_old)²)
 };
 
 /// \brief LES of incompressible flow on a rectilinear grid.
@@ -105,8 +108,7 @@ public:
         cg_(grid, pressure_boundary_, params.poisson),
         projection_(grid, pressure_boundary_),
         phi_(grid::make_field<grid::Cell>(grid, "flow::les_phi")),
-        rhs_(grid::make_field<grid::Cell>(grid, "flow::les_rhs")),
-        div_(grid::make_field<grid::Cell>(grid, "flow::les_div")) {
+        rhs_(grid::make_field<grid::Cell>(grid, "flow::les_rhs")) {
     CROSSWIND_REQUIRE(params.nu >= 0.0 && std::isfinite(params.nu), "les: nu must be finite and >= 0, got {}",
                       params.nu);
     static_assert(convection::check_valid_convection_scheme<Convection>());
@@ -215,18 +217,20 @@ public:
     StepStatus status;
     bc_.set_normal_velocity(exec, f.u, f.v, f.w, time_ + dt);
     status.boundary_imbalance = bc_.correct_mass_flux(exec, f.u, f.v, f.w);
-    // 6. SMAC increment
-    projection_.divergence(exec, f.u, f.v, f.w, div_);
-    status.max_divergence_predictor = max_abs(exec, div_);
-    scaled_copy(exec, div_, 1.0 / dt, rhs_);
-    Kokkos::deep_copy(exec, phi_, 0.0);
+    // 6. SMAC increment, solved for ψ = dt φ: L ψ = D u*, u = u* − G ψ, p += ψ / dt
+    projection_.divergence(exec, f.u, f.v, f.w, rhs_);
+    status.max_divergence_predictor = max_abs(exec, rhs_);
+    if (!params_.warm_start || steps_ == 0)
+      Kokkos::deep_copy(exec, phi_, 0.0);
+    else if (dt != dt_old_)
+      add_scaled(exec, phi_, (dt / dt_old_) * (dt / dt_old_) - 1.0, phi_);  // ψ ∝ dt² ∂p/∂t
     status.poisson = cg_.solve(exec, rhs_, phi_);
-    projection_.correct(exec, phi_, dt, f.u, f.v, f.w);
-    scaled_copy(exec, phi_, 1.0, f.p, true);
+    projection_.correct(exec, phi_, 1.0, f.u, f.v, f.w);
+    add_scaled(exec, phi_, 1.0 / dt, f.p);
     fill_velocity_ghosts(exec, time_ + dt);
     fill_cell_ghosts(exec, f.p);
-    projection_.divergence(exec, f.u, f.v, f.w, div_);
-    status.max_divergence = max_abs(exec, div_);
+    projection_.divergence(exec, f.u, f.v, f.w, rhs_);
+    status.max_divergence = max_abs(exec, rhs_);
     time_ += dt;
     dt_old_ = dt;
     ++steps_;
@@ -285,8 +289,8 @@ public:
     const double force = params_.body_force[C];
     static const char* labels[3] = {"crosswind::flow::LesSolver::predictor_u", "crosswind::flow::LesSolver::predictor_v",
                                     "crosswind::flow::LesSolver::predictor_w"};
-    Kokkos::parallel_for(
-        labels[C], Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(exec, {lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}),
+    crosswind::detail::for_each_cell(
+        labels[C], exec, crosswind::detail::CellBox{{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}},
         KOKKOS_LAMBDA(const int i, const int j, const int k) {
           const int s = C == 0 ? i : (C == 1 ? j : k);
           const int im = C == 0 ? i - 1 : i, jm = C == 1 ? j - 1 : j, km = C == 2 ? k - 1 : k;
@@ -297,59 +301,46 @@ public:
         });
   }
 
+  /// to += scale · from on the interior cells.
   template <class Exec>
-  void scaled_copy(const Exec& exec, const field_type& from, double scale, const field_type& to,
-                   bool accumulate = false) const {
-    Kokkos::parallel_for(
-        "crosswind::flow::LesSolver::scaled_copy", cg_.op().interior(exec),
-        KOKKOS_LAMBDA(const int i, const int j, const int k) {
-          to(i, j, k) = (accumulate ? to(i, j, k) : 0.0) + scale * from(i, j, k);
-        });
+  void add_scaled(const Exec& exec, const field_type& from, double scale, const field_type& to) const {
+    crosswind::detail::for_each_cell(
+        "crosswind::flow::LesSolver::add_scaled", exec, cg_.op().interior_box(),
+        KOKKOS_LAMBDA(const int i, const int j, const int k) { to(i, j, k) += scale * from(i, j, k); });
   }
 
   template <class Exec>
   double max_abs(const Exec& exec, const field_type& a) const {
-    double m = 0.0;
-    Kokkos::parallel_reduce(
-        "crosswind::flow::LesSolver::max_abs", cg_.op().interior(exec),
+    return crosswind::detail::max_cells(
+        "crosswind::flow::LesSolver::max_abs", exec, cg_.op().interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
           const double x = math::abs(a(i, j, k));
-          if (x > acc) acc = x;
-        },
-        Kokkos::Max<double>(m));
-    return m;
+          acc = x > acc ? x : acc;
+        });
   }
 
   template <class Exec>
   static double max_abs_all(const Exec& exec, const field_type& a) {
-    double m = 0.0;
-    Kokkos::parallel_reduce(
-        "crosswind::flow::LesSolver::max_abs_all",
-        Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(
-            exec, {0, 0, 0},
-            {static_cast<int>(a.extent(0)), static_cast<int>(a.extent(1)), static_cast<int>(a.extent(2))}),
-        KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
+    const crosswind::detail::CellBox all{
+        {0, 0, 0}, {static_cast<int>(a.extent(0)), static_cast<int>(a.extent(1)), static_cast<int>(a.extent(2))}};
+    return crosswind::detail::max_cells(
+        "crosswind::flow::LesSolver::max_abs_all", exec, all, KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
           const double x = math::abs(a(i, j, k));
-          if (x > acc) acc = x;
-        },
-        Kokkos::Max<double>(m));
-    return m;
+          acc = x > acc ? x : acc;
+        });
   }
 
   template <int C, class Exec>
   double energy_part(const Exec& exec, const field_type& q) const {
     const auto xc = grid_.centres(C), w0 = grid_.widths(0), w1 = grid_.widths(1), w2 = grid_.widths(2);
-    double s = 0.0;
-    Kokkos::parallel_reduce(
-        "crosswind::flow::LesSolver::kinetic_energy", cg_.op().interior(exec),
+    return crosswind::detail::sum_cells(
+        "crosswind::flow::LesSolver::kinetic_energy", exec, cg_.op().interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
           const int t = C == 0 ? i : (C == 1 ? j : k);
           const double len = xc(t) - xc(t - 1);
           const double vol = len * (C == 0 ? 1.0 : w0(i)) * (C == 1 ? 1.0 : w1(j)) * (C == 2 ? 1.0 : w2(k));
           acc += vol * q(i, j, k) * q(i, j, k);
-        },
-        Kokkos::Sum<double>(s));
-    return s;
+        });
   }
 
 private:
@@ -405,7 +396,7 @@ private:
   poisson::PoissonBoundary pressure_boundary_;
   poisson::ConjugateGradient<MemSpace> cg_;
   poisson::Projection<MemSpace> projection_;
-  field_type phi_, rhs_, div_, wall_;
+  field_type phi_, rhs_, wall_;  // ψ = dt φ (kept: the next step's first guess), D u*, wall distance
   field_type rhs_now_[3], rhs_old_[3], visc_[3];
   double min_width_[3]{};
   double time_ = 0.0, dt_old_ = 0.0;

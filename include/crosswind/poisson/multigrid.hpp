@@ -24,7 +24,8 @@
 ///
 /// Coarse levels. An axis is halved (coarse nodes = every other fine node, so a stretched
 /// axis coarsens into the same stretched axis) when its cell count is even and >= 4 (or 2,
-/// while another axis still has 4 or more: thin axes collapse to one cell) and its
+/// while another axis still has 4 or more and two axes keep 2 or more: thin axes collapse
+/// to one cell) and its
 /// smallest cell width is at most `semicoarsening_ratio` (default 1.5) times the smallest
 /// width among the axes that can still be halved (semi-coarsening). Rationale: a point
 /// smoother damps the high frequencies only along the strongly coupled axes, those with the
@@ -199,7 +200,15 @@ private:
     }
     if (!any) return false;
     for (int d = 0; d < 3; ++d) halve[d] = halve[d] && h[d] <= params_.semicoarsening_ratio * h_min;
-    return true;
+    // Keep two axes of 2 or more cells: a line whose cross axes all have one cell is
+    // coupled along itself alone, and with Neumann or periodic ends its tridiagonal
+    // system is singular (the line smoother would divide by zero).
+    int wide = 0;
+    for (int d = 0; d < 3; ++d) wide += (halve[d] ? g.cells(d) / 2 : g.cells(d)) >= 2 ? 1 : 0;
+    if (wide < 2)
+      for (int d = 0; d < 3; ++d)
+        if (halve[d] && g.cells(d) == 2) halve[d] = false;
+    return halve[0] || halve[1] || halve[2];
   }
 
   static void build_transfer(Level& fine, const Level& coarse, const std::array<bool, 3>& halve,

@@ -157,4 +157,19 @@ void sum2_cells(const char* label, const Exec& exec, const CellBox& box, const F
   }
 }
 
+/// max(0, max f(i, j, k, acc)) over `box` (f raises acc to its value); blocks.
+template <class Exec, class F>
+double max_cells(const char* label, const Exec& exec, const CellBox& box, const F& f) {
+  double m = 0.0;
+  if (box.empty()) return m;
+  if constexpr (is_host_exec_v<Exec>) {
+    const int nj = box.hi[1] - box.lo[1], nk = box.hi[2] - box.lo[2];
+    Kokkos::parallel_reduce(label, Kokkos::RangePolicy<Exec>(exec, 0, nj * nk),
+                            LineMax<F>{f, box.lo[0], box.hi[0], box.lo[1], nj, box.lo[2]}, Kokkos::Max<double>(m));
+  } else {
+    Kokkos::parallel_reduce(label, device_box(exec, box), f, Kokkos::Max<double>(m));
+  }
+  return m > 0.0 ? m : 0.0;
+}
+
 } // namespace crosswind::detail

@@ -1,0 +1,137 @@
+#pragma once
+/// \file flow_case_run.hpp
+/// \brief Runs a flow case (flow_case.hpp) with one compiled LesSolver type, and the
+/// start-up dispatch from the case's scheme and SGS names to those types.
+///
+/// The case's `scheme.convection` and `scheme.sgs` are resolved once, before the run, by
+/// `with_convection` and `with_sgs` (a switch each, calling a generic callable with the
+/// policy object), so every kernel is compiled for its policies and no kernel branches on
+/// a name. `run_flow_case<Convection, Sgs>` is the whole run for one combination; a driver
+/// that wants fewer instantiations per translation unit calls `with_sgs` with one scheme
+/// per file (examples/crosswind_case does).
+
+#include <exception>
+#include <optional>
+#include <string>
+
+#include <Kokkos_Core.hpp>
+
+#include <crosswind/coupling/flow_case.hpp>
+#include <crosswind/coupling/flow_case_inflow.hpp>
+#include <crosswind/coupling/flow_run_monitor.hpp>
+#include <crosswind/flow/convection/blended.hpp>
+#include <crosswind/flow/convection/central2.hpp>
+#include <crosswind/flow/convection/kawamura_kuwahara3.hpp>
+#include <crosswind/flow/convection/upwind1.hpp>
+#include <crosswind/flow/les_solver.hpp>
+#include <crosswind/flow/sgs/no_model.hpp>
+#include <crosswind/flow/sgs/smagorinsky.hpp>
+#include <crosswind/flow/sgs/wale.hpp>
+#include <crosswind/flow/taylor_green.hpp>
+
+namespace crosswind::coupling {
+
+/// The convection scheme object of kind K with the case's parameters.
+template <ConvectionKind K>
+auto convection_scheme(const FlowCase& k) {
+  if constexpr (K == ConvectionKind::central2)
+    return flow::convection::Central2{};
+  else if constexpr (K == ConvectionKind::upwind1)
+    return flow::convection::Upwind1{};
+  else if constexpr (K == ConvectionKind::blended)
+    return BlendedCentralUpwind(k.upwind_share);
+  else
+    return flow::convection::KawamuraKuwahara3{};
+}
+
+/// Calls next(scheme) with the case's convection scheme (every scheme is instantiated).
+template <class Next>
+decltype(auto) with_convection(const FlowCase& k, Next&& next) {
+  switch (k.convection) {
+  case ConvectionKind::upwind1: return next(convection_scheme<ConvectionKind::upwind1>(k));
+  case ConvectionKind::blended: return next(convection_scheme<ConvectionKind::blended>(k));
+  case ConvectionKind::kawamura_kuwahara3: return next(convection_scheme<ConvectionKind::kawamura_kuwahara3>(k));
+  case ConvectionKind::central2: break;
+  }
+  return next(convection_scheme<ConvectionKind::central2>(k));
+}
+
+/// Calls next(model) with the case's SGS model and its parameters.
+template <class Next>
+decltype(auto) with_sgs(const FlowCase& k, Next&& next) {
+  namespace sgs = flow::sgs;
+  switch (k.sgs) {
+  case SgsKind::smagorinsky: {
+    sgs::Smagorinsky<sgs::NoDamping> m;
+    m.cs = k.cs;
+    return next(m);
+  }
+  case SgsKind::smagorinsky_van_driest: {
+    sgs::Smagorinsky<sgs::VanDriest> m;
+    m.cs = k.cs;
+    m.damping.params.nu = k.nu;
+    m.damping.params.a_plus = k.a_plus;
+    return next(m);
+  }
+  case SgsKind::wale: {
+    sgs::Wale m;
+    m.cw = k.cw;
+    return next(m);
+  }
+  case SgsKind::none: break;
+  }
+  return next(sgs::NoModel{});
+}
+
+/// Sets the solver's initial velocity (and the exact pressure where there is one).
+template <class Solver>
+void set_initial_field(Solver& s, const FlowCase& k) {
+  if (k.initial == InitialKind::taylor_green) {
+    const flow::TaylorGreen tg{k.nu};
+    s.set_velocity([tg](double x, double y, double) { return tg.component(0, 0.0, x, y); },
+                   [tg](double x, double y, double) { return tg.component(1, 0.0, x, y); },
+                   [](double, double, double) { return 0.0; });
+    s.set_pressure([tg](double x, double y, double) { return tg.pressure(0.0, x, y); });
+    return;
+  }
+  const auto v = k.initial == InitialKind::uniform ? k.initial_velocity : std::array<double, 3>{0.0, 0.0, 0.0};
+  s.set_velocity([v](double, double, double) { return v[0]; }, [v](double, double, double) { return v[1]; },
+                 [v](double, double, double) { return v[2]; });
+}
+
+/// \brief Runs the case with LesSolver<Convection, Sgs, FlowCaseInflow> and writes its
+/// outputs (flow_run_monitor.hpp). A flow that stops being finite ends the run with
+/// `ok = false` and the outputs so far; errors in the input throw crosswind::Error.
+template <class Convection, class Sgs>
+FlowRunResult run_flow_case(const FlowCase& k, const Convection& scheme, const Sgs& model,
+                            const FlowRunOptions& options) {
+  using Solver = flow::LesSolver<Convection, Sgs, FlowCaseInflow>;
+  using Memory = typename Solver::memory_space;
+  const typename Memory::execution_space exec;
+  const auto grid = k.make_grid<Memory>();
+  flow::LesParams params;
+  params.nu = k.nu;
+  params.poisson = k.poisson;
+  Solver s(grid, k.boundary, params, scheme, model, k.inflow());
+  set_initial_field(s, k);
+
+  FlowRunMonitor<Memory> monitor(k, grid, options);
+  monitor.start(exec, s.fields(), s.kinetic_energy(exec));
+  while (monitor.running(s.time(), s.steps())) {
+    const double stable = s.max_stable_dt(1.0);
+    const double dt = monitor.next_dt(s.time(), stable);
+    flow::StepStatus st;
+    try {
+      st = s.step(exec, dt);
+    } catch (const std::exception& e) {
+      monitor.fail(s.steps() + 1, s.time() + dt, e.what());
+      break;
+    }
+    if (!monitor.after_step(exec, s.time(), s.steps(), dt, dt / stable, st, s.kinetic_energy(exec), s.fields())) break;
+  }
+  std::optional<flow::TaylorGreen> exact;
+  if (k.has_exact_solution()) exact = flow::TaylorGreen{k.nu};
+  return monitor.finish(exec, s.fields(), s.time(), s.steps(), exact);
+}
+
+} // namespace crosswind::coupling

@@ -1,0 +1,47 @@
+# The flow case files (coupling/flow_case.hpp) and the case runner (examples/crosswind_case).
+crosswind_add_test(test_flow_case SOURCES test_flow_case.cpp LABELS unit)
+target_compile_definitions(test_flow_case PRIVATE CROSSWIND_CASES_DIR="${PROJECT_SOURCE_DIR}/examples/cases")
+
+if(TARGET crosswind_case)
+  # End to end through the executable: the runner's Taylor–Green error equals the library
+  # solver's, and a rerun from the written case.toml reproduces history.csv.
+  crosswind_add_test(test_flow_case_runner SOURCES test_flow_case_runner.cpp LABELS smoke)
+  target_compile_definitions(test_flow_case_runner PRIVATE
+    CROSSWIND_CASE_EXE="$<TARGET_FILE:crosswind_case>"
+    CROSSWIND_CASES_DIR="${PROJECT_SOURCE_DIR}/examples/cases"
+    CROSSWIND_CASE_OUT="${CMAKE_CURRENT_BINARY_DIR}/runner-out")
+  add_dependencies(test_flow_case_runner crosswind_case)
+
+  # A small cavity with every output switched on; check_outputs.cmake reads them back.
+  set(cavity_out "${CMAKE_CURRENT_BINARY_DIR}/cavity-smoke")
+  add_test(NAME smoke.crosswind_case_cavity
+           COMMAND crosswind_case "${PROJECT_SOURCE_DIR}/examples/cases/cavity_re100.toml" --quiet --out "${cavity_out}"
+                   --set grid.x.cells=16 --set grid.y.cells=16 --set "domain.hi=[1.0, 1.0, 0.125]"
+                   --set time.t_end=0.5 --set output.vtk_interval=0.25 --set output.probe_interval=0.1
+                   --set "output.line_points=[17, 9]")
+  set_tests_properties(smoke.crosswind_case_cavity PROPERTIES LABELS smoke TIMEOUT 60 FIXTURES_SETUP crosswind_case_cavity)
+  add_test(NAME smoke.crosswind_case_cavity_outputs
+           COMMAND "${CMAKE_COMMAND}" "-DOUT=${cavity_out}" -DSTEM=cavity_re100 -DEND=0.5
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.cmake")
+  set_tests_properties(smoke.crosswind_case_cavity_outputs PROPERTIES LABELS smoke FIXTURES_REQUIRED crosswind_case_cavity)
+
+  # Bad input: exit code 1 and one message naming the key.
+  add_test(NAME smoke.crosswind_case_rejects_bad_scheme
+           COMMAND crosswind_case "${PROJECT_SOURCE_DIR}/examples/cases/taylor_green_periodic.toml" --quiet
+                   --set scheme.convection=quick --out "${CMAKE_CURRENT_BINARY_DIR}/bad-scheme")
+  set_tests_properties(smoke.crosswind_case_rejects_bad_scheme PROPERTIES LABELS smoke WILL_FAIL TRUE)
+  add_test(NAME smoke.crosswind_case_bad_scheme_message
+           COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=1
+                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/cases/taylor_green_periodic.toml;--set;scheme.convection=quick"
+                   "-DEXPECT=case key 'scheme.convection': unknown value \"quick\" \\(expected \"central2\", \"upwind1\", \"blended\" or \"kawamura_kuwahara3\"\\)"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
+  set_tests_properties(smoke.crosswind_case_bad_scheme_message PROPERTIES LABELS smoke)
+  # A run that blows up: exit code 2, the step and time named, the history so far kept.
+  add_test(NAME smoke.crosswind_case_reports_blow_up
+           COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=2
+                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/cases/taylor_green_periodic.toml;--quiet;--set;time.dt=2.0;--set;time.t_end=200.0;--out;${CMAKE_CURRENT_BINARY_DIR}/blow-up"
+                   "-DEXPECT=the run failed at step [0-9]+ \\(t = [0-9.e+]+ s\\): the flow is no longer finite"
+                   "-DKEPT=${CMAKE_CURRENT_BINARY_DIR}/blow-up/history.csv"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
+  set_tests_properties(smoke.crosswind_case_reports_blow_up PROPERTIES LABELS smoke TIMEOUT 60)
+endif()

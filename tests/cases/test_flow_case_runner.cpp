@@ -1,0 +1,153 @@
+// The case runner end to end, through the executable: a small Taylor–Green vortex with
+// Dirichlet faces (examples/cases/taylor_green_walls.toml at 16 cells) gives the same
+// error against the exact solution as LesSolver set up by hand here, and a rerun from the
+// case.toml the run wrote reproduces its history.csv to the last digit.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <crosswind/core/kokkos_compat.hpp>
+#include <crosswind/flow/boundary/box_boundary.hpp>
+#include <crosswind/flow/convection/central2.hpp>
+#include <crosswind/flow/les_solver.hpp>
+#include <crosswind/flow/taylor_green.hpp>
+#include <crosswind/io/csv.hpp>
+#include <report.hpp>
+
+using namespace crosswind;
+
+namespace {
+
+const std::string out_dir = CROSSWIND_CASE_OUT;
+
+// Runs crosswind_case with `args`, its output into <out_dir>/<log>.log; returns its exit code.
+int run_case(const std::string& log, const std::string& args) {
+  const std::string command =
+      std::string("\"") + CROSSWIND_CASE_EXE + "\" " + args + " > \"" + out_dir + "/" + log + ".log\" 2>&1";
+  std::filesystem::create_directories(out_dir);
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Errors {
+  double velocity, pressure;
+};
+
+// RMS of u, v, w minus the exact field over every interior face point, and of p minus the
+// exact pressure over the cells with both volume-weighted means removed.
+template <class Solver>
+Errors errors(const Solver& s, double nu) {
+  const auto& grid = s.grid();
+  const double t = s.time(), f = std::exp(-2 * nu * t);
+  const int g = grid.ghosts();
+  const auto &ax = grid.axis(0), &ay = grid.axis(1), &az = grid.axis(2);
+  const auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.fields().u);
+  const auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.fields().v);
+  const auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.fields().w);
+  const auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.fields().p);
+  const int nx = ax.cells(), ny = ay.cells(), nz = az.cells();
+  double e = 0.0, count = 0.0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i <= nx; ++i, ++count)
+        e += std::pow(u(i + g, j + g, k + g) - std::sin(ax.node(i)) * std::cos(ay.centre(j)) * f, 2);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i < nx; ++i, ++count)
+        e += std::pow(v(i + g, j + g, k + g) + std::cos(ax.centre(i)) * std::sin(ay.node(j)) * f, 2);
+  for (int k = 0; k <= nz; ++k)  // w = 0 exactly
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i, ++count) e += std::pow(w(i + g, j + g, k + g), 2);
+  auto exact_p = [&](int i, int j) { return 0.25 * (std::cos(2 * ax.centre(i)) + std::cos(2 * ay.centre(j))) * f * f; };
+  double mn = 0.0, me = 0.0, vol = 0.0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double dv = ax.width(i) * ay.width(j) * az.width(k);
+        mn += dv * p(i + g, j + g, k + g);
+        me += dv * exact_p(i, j);
+        vol += dv;
+      }
+  double ep = 0.0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) ep += std::pow((p(i + g, j + g, k + g) - mn / vol) - (exact_p(i, j) - me / vol), 2);
+  return {std::sqrt(e / count), std::sqrt(ep / (nx * ny * nz))};
+}
+
+const char* small_walls =
+    "--set grid.x.cells=16 --set grid.y.cells=16 --set \"domain.hi=[2.4, 1.7, 0.25]\" --set time.dt=0.025 "
+    "--set time.t_end=0.25";
+
+} // namespace
+
+TEST(FlowCaseRunner, TaylorGreenWallsMatchesTheLibrarySolver) {
+  const std::string dir = out_dir + "/tg_walls";
+  ASSERT_EQ(run_case("tg_walls", std::string(CROSSWIND_CASES_DIR) + "/taylor_green_walls.toml --quiet --out \"" + dir + "\" " +
+                     small_walls),
+            0);
+  const auto summary = io::CsvTable::read(dir + "/summary.csv");
+  const double runner_u = summary.column("velocity_error").at(0);
+  const double runner_p = summary.column("pressure_error").at(0);
+  EXPECT_EQ(summary.column("steps").at(0), 10.0);
+
+  // The library solver, set up by hand as the case file says.
+  using Grid = grid::RectilinearGrid<>;
+  const double nu = 0.01;
+  const Grid grid({grid::Axis::uniform(0.4, 2.4, 16), grid::Axis::uniform(-0.3, 1.7, 16),
+                   grid::Axis::uniform(0.0, 0.25, 2)},
+                  1, {false, false, true});
+  flow::LesParams params;
+  params.nu = nu;
+  params.poisson.relative_tolerance = 1e-10;
+  // Every Dirichlet face gets the exact velocity (as in tests/les/test_les_boundaries.cpp).
+  flow::LesSolver<flow::convection::Central2, flow::sgs::NoModel, flow::TaylorGreen> s(
+      grid, flow::BoxBoundary::for_grid(grid, flow::FaceKind::dirichlet), params, {}, {}, flow::TaylorGreen{nu});
+  s.set_velocity([](double x, double y, double) { return std::sin(x) * std::cos(y); },
+                 [](double x, double y, double) { return -std::cos(x) * std::sin(y); },
+                 [](double, double, double) { return 0.0; });
+  s.set_pressure([](double x, double y, double) { return 0.25 * (std::cos(2 * x) + std::cos(2 * y)); });
+  for (int m = 0; m < 10; ++m) s.step(0.025);
+  const Errors lib = errors(s, nu);
+  std::printf("[case] TG walls 16^2 to t = 0.25: runner velocity %.10e pressure %.10e; library %.10e %.10e\n", runner_u,
+              runner_p, lib.velocity, lib.pressure);
+  crosswind::test::report("case_runner_tg_walls_velocity_error", runner_u);
+  crosswind::test::report("case_runner_tg_walls_pressure_error", runner_p);
+  // summary.csv keeps 10 significant digits.
+  EXPECT_NEAR(runner_u, lib.velocity, 1e-9 * lib.velocity);
+  EXPECT_NEAR(runner_p, lib.pressure, 1e-9 * lib.pressure);
+  // The 16-cell errors of this flow (measured 1.02e-4 and 6.86e-4; 32 cells give about a
+  // quarter: second order).
+  EXPECT_LT(lib.velocity, 1.5e-4);
+  EXPECT_LT(lib.pressure, 1e-3);
+}
+
+TEST(FlowCaseRunner, RerunFromCaseTomlReproducesHistory) {
+  const std::string first = out_dir + "/rerun_first", second = out_dir + "/rerun_second";
+  ASSERT_EQ(run_case("rerun_first", std::string(CROSSWIND_CASES_DIR) + "/taylor_green_periodic.toml --quiet --out \"" + first +
+                     "\" --set grid.x.cells=16 --set grid.y.cells=16 --set time.t_end=0.5 --set time.dt=0.0 "
+                     "--set time.cfl=0.4 --set output.probe_interval=0.1"),
+            0);
+  ASSERT_EQ(run_case("rerun_second", "\"" + first + "/case.toml\" --quiet --out \"" + second + "\""), 0);
+  const std::string a = slurp(first + "/history.csv"), b = slurp(second + "/history.csv");
+  EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 5);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(slurp(first + "/probes.csv"), slurp(second + "/probes.csv"));
+}
