@@ -78,6 +78,7 @@ cw::coupling::FlowRunResult run(const cw::coupling::FlowCase& k, const cw::coupl
   case ConvectionKind::upwind1: return crosswind_case::run_upwind1(k, o);
   case ConvectionKind::blended: return crosswind_case::run_blended(k, o);
   case ConvectionKind::kawamura_kuwahara3: return crosswind_case::run_kawamura_kuwahara3(k, o);
+  case ConvectionKind::zoned: return crosswind_case::run_zoned(k, o);
   case ConvectionKind::central2: break;
   }
   return crosswind_case::run_central2(k, o);

@@ -16,5 +16,6 @@ FlowRunResult run_central2(const FlowCase& k, const FlowRunOptions& o);
 FlowRunResult run_upwind1(const FlowCase& k, const FlowRunOptions& o);
 FlowRunResult run_blended(const FlowCase& k, const FlowRunOptions& o);
 FlowRunResult run_kawamura_kuwahara3(const FlowCase& k, const FlowRunOptions& o);
+FlowRunResult run_zoned(const FlowCase& k, const FlowRunOptions& o);
 
 } // namespace crosswind_case

@@ -99,6 +99,10 @@ TEST(FlowCase, SchemesAndStretchingResolve) {
   const FlowCase kk = read({"scheme.convection=kawamura_kuwahara3", "scheme.sgs=smagorinsky_van_driest"});
   EXPECT_EQ(kk.ghosts(), 2);
   EXPECT_EQ(kk.sgs, coupling::SgsKind::smagorinsky_van_driest);
+  const FlowCase zoned = read({"scheme.convection=zoned", "scheme.zone_hi=[0.3, 1.0, 1.0]"});
+  EXPECT_EQ(zoned.convection, coupling::ConvectionKind::zoned);
+  EXPECT_EQ(zoned.ghosts(), 2);
+  EXPECT_DOUBLE_EQ(zoned.zone_hi[0], 0.3);
   const FlowCase nodes = read({"grid.x.stretching=nodes", "grid.x.nodes=[0.0, 0.1, 0.3, 0.6, 1.0]"});
   EXPECT_EQ(nodes.axis(0).cells(), 4);
   EXPECT_DOUBLE_EQ(nodes.axis(0).node(2), 0.3);
@@ -119,8 +123,10 @@ TEST(FlowCase, BadKeysAndValuesNameTheKey) {
                "case key 'grid.z.cells': the kawamura_kuwahara3 scheme needs at least 4 cells along each axis (2 ghost "
                "layers at each end), got 3");
   expect_error({"scheme.convection=quick"},
-               "case key 'scheme.convection': unknown value \"quick\" (expected \"central2\", \"upwind1\", \"blended\" "
-               "or \"kawamura_kuwahara3\")");
+               "case key 'scheme.convection': unknown value \"quick\" (expected \"central2\", \"upwind1\", \"blended\", "
+               "\"kawamura_kuwahara3\" or \"zoned\")");
+  expect_error({"scheme.convection=zoned", "scheme.zone_lo=[0.5, 0.0, 0.0]", "scheme.zone_hi=[0.2, 1.0, 1.0]"},
+               "case key 'scheme.zone_hi' must not be below 'scheme.zone_lo' (axis x: 0.2 < 0.5)");
   expect_error({"scheme.sgs=dynamic"}, "case key 'scheme.sgs': unknown value \"dynamic\" (expected \"none\", "
                                        "\"smagorinsky\", \"smagorinsky_van_driest\" or \"wale\")");
   expect_error({"initial.kind=vortex"}, "case key 'initial.kind': unknown value \"vortex\" (expected \"zero\", "

@@ -41,7 +41,7 @@
 namespace crosswind::coupling {
 
 /// The convection schemes a case file can name (`scheme.convection`).
-enum class ConvectionKind { central2, upwind1, blended, kawamura_kuwahara3 };
+enum class ConvectionKind { central2, upwind1, blended, kawamura_kuwahara3, zoned };
 /// The SGS models a case file can name (`scheme.sgs`).
 enum class SgsKind { none, smagorinsky, smagorinsky_van_driest, wale };
 /// The initial fields a case file can name (`initial.kind`).
@@ -94,6 +94,8 @@ struct FlowCase {
   // [scheme]
   std::string convection_name = "central2";
   double upwind_share = 0.05;  ///< blended: share of Upwind1 in [0, 1] (paper: 0.05)
+  std::array<double, 3> zone_lo{0.0, 0.0, 0.0};  ///< zoned: low corner of the third-order box [m]
+  std::array<double, 3> zone_hi{0.0, 0.0, 0.0};  ///< zoned: high corner [m]
   std::string sgs_name = "none";
   double cs = 0.15;     ///< Smagorinsky constant (paper: 0.15)
   double cw = 0.5;      ///< WALE constant
@@ -133,8 +135,9 @@ struct FlowCase {
 
   /// Ghost layers the convection scheme's stencil needs.
   int ghosts() const {
-    return convection == ConvectionKind::kawamura_kuwahara3 ? flow::convection::KawamuraKuwahara3::stencil_half_width
-                                                             : flow::convection::Central2::stencil_half_width;
+    return convection == ConvectionKind::kawamura_kuwahara3 || convection == ConvectionKind::zoned
+               ? flow::convection::KawamuraKuwahara3::stencil_half_width
+               : flow::convection::Central2::stencil_half_width;
   }
 
   /// The host axis d as the case describes it.
@@ -224,8 +227,12 @@ inline std::vector<FlowField> flow_fields(FlowCase& k) {
       {"initial.kind", &k.initial_name, "\"zero\" | \"uniform\" | \"taylor_green\" (with its exact pressure)"},
       {"initial.velocity", &k.initial_velocity, "uniform: the velocity [m/s]"},
       {"flow.nu", &k.nu, "kinematic viscosity [m^2/s]"},
-      {"scheme.convection", &k.convection_name, "\"central2\" | \"upwind1\" | \"blended\" | \"kawamura_kuwahara3\""},
-      {"scheme.upwind_share", &k.upwind_share, "blended: share of upwind1 in [0, 1] (paper: 0.05)"},
+      {"scheme.convection", &k.convection_name,
+       "\"central2\" | \"upwind1\" | \"blended\" | \"kawamura_kuwahara3\" | \"zoned\" (kawamura_kuwahara3 in the zone box, "
+       "blended elsewhere: the paper's)"},
+      {"scheme.upwind_share", &k.upwind_share, "blended, zoned: share of upwind1 in [0, 1] (paper: 0.05)"},
+      {"scheme.zone_lo", &k.zone_lo, "zoned: low corner of the box where kawamura_kuwahara3 applies [m]"},
+      {"scheme.zone_hi", &k.zone_hi, "zoned: its high corner [m]"},
       {"scheme.sgs", &k.sgs_name, "\"none\" | \"smagorinsky\" | \"smagorinsky_van_driest\" | \"wale\""},
       {"scheme.cs", &k.cs, "Smagorinsky constant (paper: 0.15)"},
       {"scheme.cw", &k.cw, "WALE constant"},
@@ -497,7 +504,7 @@ inline FlowCase read_flow_case(const io::CaseConfig& c) {
   for (const detail::FlowField& f : detail::flow_fields(k)) detail::read_flow_field(c, table, f);
 
   k.convection = static_cast<ConvectionKind>(
-      choose("scheme.convection", k.convection_name, {"central2", "upwind1", "blended", "kawamura_kuwahara3"}));
+      choose("scheme.convection", k.convection_name, {"central2", "upwind1", "blended", "kawamura_kuwahara3", "zoned"}));
   k.sgs = static_cast<SgsKind>(choose("scheme.sgs", k.sgs_name, {"none", "smagorinsky", "smagorinsky_van_driest", "wale"}));
   k.inflow_kind = static_cast<InflowKind>(choose("inflow.kind", k.inflow_name, {"uniform", "taylor_green"}));
   k.initial = static_cast<InitialKind>(choose("initial.kind", k.initial_name, {"zero", "uniform", "taylor_green"}));
@@ -510,6 +517,10 @@ inline FlowCase read_flow_case(const io::CaseConfig& c) {
   check(std::isfinite(k.nu) && k.nu >= 0.0, "case key 'flow.nu' must be finite and >= 0, got {}", k.nu);
   check(k.upwind_share >= 0.0 && k.upwind_share <= 1.0, "case key 'scheme.upwind_share' must be in [0, 1], got {}",
         k.upwind_share);
+  for (int d = 0; d < 3; ++d)
+    check(std::isfinite(k.zone_lo[d]) && std::isfinite(k.zone_hi[d]) && k.zone_lo[d] <= k.zone_hi[d],
+          "case key 'scheme.zone_hi' must not be below 'scheme.zone_lo' (axis {}: {} < {})", "xyz"[d], k.zone_hi[d],
+          k.zone_lo[d]);
   check(k.cs > 0.0, "case key 'scheme.cs' must be positive, got {}", k.cs);
   check(k.cw > 0.0, "case key 'scheme.cw' must be positive, got {}", k.cw);
   check(k.a_plus > 0.0, "case key 'scheme.a_plus' must be positive, got {}", k.a_plus);

@@ -23,6 +23,7 @@
 #include <crosswind/flow/convection/central2.hpp>
 #include <crosswind/flow/convection/kawamura_kuwahara3.hpp>
 #include <crosswind/flow/convection/upwind1.hpp>
+#include <crosswind/flow/convection/zoned.hpp>
 #include <crosswind/flow/les_solver.hpp>
 #include <crosswind/flow/sgs/no_model.hpp>
 #include <crosswind/flow/sgs/smagorinsky.hpp>
@@ -40,7 +41,15 @@ auto convection_scheme(const FlowCase& k) {
     return flow::convection::Upwind1{};
   else if constexpr (K == ConvectionKind::blended)
     return BlendedCentralUpwind(k.upwind_share);
-  else
+  else if constexpr (K == ConvectionKind::zoned) {
+    flow::convection::Box box;
+    for (int d = 0; d < 3; ++d) {
+      box.lo[d] = k.zone_lo[static_cast<std::size_t>(d)];
+      box.hi[d] = k.zone_hi[static_cast<std::size_t>(d)];
+    }
+    return flow::convection::Zoned<flow::convection::KawamuraKuwahara3, BlendedCentralUpwind>(
+        box, flow::convection::KawamuraKuwahara3{}, BlendedCentralUpwind(k.upwind_share));
+  } else
     return flow::convection::KawamuraKuwahara3{};
 }
 
@@ -51,6 +60,7 @@ decltype(auto) with_convection(const FlowCase& k, Next&& next) {
   case ConvectionKind::upwind1: return next(convection_scheme<ConvectionKind::upwind1>(k));
   case ConvectionKind::blended: return next(convection_scheme<ConvectionKind::blended>(k));
   case ConvectionKind::kawamura_kuwahara3: return next(convection_scheme<ConvectionKind::kawamura_kuwahara3>(k));
+  case ConvectionKind::zoned: return next(convection_scheme<ConvectionKind::zoned>(k));
   case ConvectionKind::central2: break;
   }
   return next(convection_scheme<ConvectionKind::central2>(k));
