@@ -20,3 +20,9 @@ target_link_libraries(bench_flow PRIVATE crosswind::crosswind benchmark::benchma
 target_compile_definitions(bench_flow PRIVATE CROSSWIND_GIT_HASH="${crosswind_git_hash}")
 add_test(NAME smoke.bench_flow COMMAND bench_flow --benchmark_min_time=0.001 "--benchmark_filter=Triad|/32/|/64/")
 set_tests_properties(smoke.bench_flow PROPERTIES LABELS smoke TIMEOUT 300)
+
+add_executable(bench_body bench_body.cpp)
+target_link_libraries(bench_body PRIVATE crosswind::crosswind benchmark::benchmark crosswind_warnings)
+target_compile_definitions(bench_body PRIVATE CROSSWIND_GIT_HASH="${crosswind_git_hash}")
+add_test(NAME smoke.bench_body COMMAND bench_body --benchmark_min_time=0.001 "--benchmark_filter=/64|Build")
+set_tests_properties(smoke.bench_body PROPERTIES LABELS smoke TIMEOUT 120)

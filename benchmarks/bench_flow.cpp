@@ -207,9 +207,12 @@ void BM_VCycle(benchmark::State& state) {
 // CFL 0.3 after 10 untimed steps. range(1): 1 line smoother (the default), 0 point.
 // Counters: cells, ns_per_cell_step, bytes_per_cell (all memory the solver holds in Views /
 // cells: net Kokkos allocations during its construction, tracked with the Kokkos Tools
-// allocation callbacks), poisson_iterations per step.
-template <class Scheme, class Model>
+// allocation callbacks), poisson_iterations per step. Scalar: the solver's field type (float
+// halves bytes_per_cell and the bytes every kernel moves; 1e-6 is just above float's
+// attainable relative residual, ConjugateGradient::residual_floor).
+template <class Scheme, class Model, class Scalar = double>
 void BM_LesStep(benchmark::State& state) {
+  using Solver = cw::flow::LesSolver<Scheme, Model, cw::flow::UniformInflow, Mem, Scalar>;
   const int n = static_cast<int>(state.range(0));
   const bool line = state.range(1) != 0;
   const auto grid = periodic_cube(n, Scheme::stencil_half_width);
@@ -219,7 +222,7 @@ void BM_LesStep(benchmark::State& state) {
   params.poisson.multigrid.smoother = line ? cw::poisson::Smoother::line : cw::poisson::Smoother::point;
   std::int64_t bytes = 0;
   auto les = allocated_while(
-      [&] { return std::make_unique<cw::flow::LesSolver<Scheme, Model>>(grid, params, Scheme{}, Model{}); }, bytes);
+      [&] { return std::make_unique<Solver>(grid, params, Scheme{}, Model{}); }, bytes);
   les->set_velocity([](double x, double y, double z) { return std::sin(x) * std::cos(y) * std::cos(z); },
                     [](double x, double y, double z) { return -std::cos(x) * std::sin(y) * std::cos(z); },
                     [](double, double, double) { return 0.0; });
@@ -230,7 +233,7 @@ void BM_LesStep(benchmark::State& state) {
   const double cells = static_cast<double>(grid.cell_count());
   const double steps = static_cast<double>(state.iterations());
   counters(state, cells, 0.0);
-  state.SetLabel(line ? "line" : "point");
+  state.SetLabel(std::string(line ? "line" : "point") + (sizeof(Scalar) == 4 ? " float" : " double"));
   state.counters["cells"] = cells;
   state.counters["bytes_per_cell"] = static_cast<double>(bytes) / cells;
   state.counters["poisson_iterations"] = static_cast<double>(iterations) / steps;
@@ -257,6 +260,7 @@ BENCHMARK(BM_GradientCorrection) CROSSWIND_SIZES;
 BENCHMARK(BM_SmootherSweep)->ArgsProduct({{32, 64, 128}, {1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VCycle)->ArgsProduct({{32, 64, 128}, {1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_LesStep, Central2, NoModel)->ArgsProduct({{32, 64, 128}, {1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_LesStep, Central2, NoModel, float)->ArgsProduct({{32, 64, 128}, {1}})->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_LesStep, Blended, Smagorinsky)->ArgsProduct({{32, 64, 128}, {1}})->UseManualTime()->Unit(benchmark::kMillisecond);
 
 CROSSWIND_BENCHMARK_MAIN()

@@ -33,7 +33,7 @@ if(TARGET crosswind_case)
   add_test(NAME smoke.crosswind_case_bad_scheme_message
            COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=1
                    "-DARGS=${PROJECT_SOURCE_DIR}/examples/cases/taylor_green_periodic.toml;--set;scheme.convection=quick"
-                   "-DEXPECT=case key 'scheme.convection': unknown value \"quick\" \\(expected \"central2\", \"upwind1\", \"blended\" or \"kawamura_kuwahara3\"\\)"
+                   "-DEXPECT=case key 'scheme.convection': unknown value \"quick\" \\(expected \"central2\", \"upwind1\", \"blended\", \"kawamura_kuwahara3\" or \"zoned\"\\)"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
   set_tests_properties(smoke.crosswind_case_bad_scheme_message PROPERTIES LABELS smoke)
   # A run that blows up: exit code 2, the step and time named, the history so far kept.

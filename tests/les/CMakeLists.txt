@@ -2,3 +2,4 @@ crosswind_add_test(test_les_verification SOURCES test_les_verification.cpp LABEL
 crosswind_add_test(test_les_boundaries SOURCES test_les_boundaries.cpp LABELS verification)
 crosswind_add_test(test_lid_driven_cavity_coarse SOURCES test_lid_driven_cavity_coarse.cpp LABELS verification)
 crosswind_add_test(test_lid_driven_cavity SOURCES test_lid_driven_cavity.cpp LABELS long)
+crosswind_add_test(test_les_float SOURCES test_les_float.cpp LABELS verification)

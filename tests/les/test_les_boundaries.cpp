@@ -16,7 +16,10 @@
 #include <crosswind/flow/convection/central2.hpp>
 #include <crosswind/flow/les_solver.hpp>
 #include <crosswind/flow/sgs/no_model.hpp>
+#include <crosswind/flow/taylor_green.hpp>
 #include <report.hpp>
+
+#include "taylor_green_setup.hpp"
 #include <test_support.hpp>
 
 using namespace crosswind;
@@ -30,17 +33,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The decaying Taylor–Green vortex, u = sin x cos y F, v = −cos x sin y F, F = exp(−2νt),
-// p = ¼ (cos 2x + cos 2y) F², as the velocity of every Dirichlet face.
-struct TaylorGreenInflow {
-  double nu = 0.0;
-  KOKKOS_INLINE_FUNCTION double velocity(int, int c, double t, double x, double y, double) const {
-    const double f = math::exp(-2.0 * nu * t);
-    if (c == 0) return math::sin(x) * math::cos(y) * f;
-    if (c == 1) return -math::cos(x) * math::sin(y) * f;
-    return 0.0;
-  }
-};
+// The exact decaying vortex as the velocity of every Dirichlet face.
+using TaylorGreenInflow = flow::TaylorGreen;
 using TgSolver = flow::LesSolver<flow::convection::Central2, flow::sgs::NoModel, TaylorGreenInflow>;
 
 // An axis over [lo, lo + L] with n cells; stretched: x(s) = lo + L (s + a sin(2π s)/(2π)),
@@ -70,55 +64,9 @@ void check_divergence(const flow::StepStatus& st, double tol, double u_over_h, l
   ASSERT_LE(st.max_divergence, 10.0 * tol * scale) << "step " << step;
 }
 
-struct TgErrors {
-  double velocity, pressure;
-};
-
-// RMS errors over the interior points of u, v (faces 0..n) and of p (cells; both p's with
-// their volume-weighted mean removed: the pressure is defined up to a constant).
-TgErrors taylor_green_errors(const TgSolver& s, double nu) {
-  const Grid& grid = s.grid();
-  const double t = s.time(), f = std::exp(-2 * nu * t);
-  const auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.fields().u);
-  const auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.fields().v);
-  const auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.fields().p);
-  const int g = grid.ghosts(), nx = grid.cells(0), ny = grid.cells(1), k = g;
-  const auto& ax = grid.axis(0);
-  const auto& ay = grid.axis(1);
-  double eu = 0.0, count = 0.0;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i <= nx; ++i) {
-      const double du = u(i + g, j + g, k) - std::sin(ax.node(i)) * std::cos(ay.centre(j)) * f;
-      eu += du * du;
-      count += 1;
-    }
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const double dv = v(i + g, j + g, k) + std::cos(ax.centre(i)) * std::sin(ay.node(j)) * f;
-      eu += dv * dv;
-      count += 1;
-    }
-  auto exact_p = [&](int i, int j) {
-    return 0.25 * (std::cos(2 * ax.centre(i)) + std::cos(2 * ay.centre(j))) * f * f;
-  };
-  double mean_num = 0.0, mean_exact = 0.0, vol = 0.0;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const double w = ax.width(i) * ay.width(j);
-      mean_num += w * p(i + g, j + g, k);
-      mean_exact += w * exact_p(i, j);
-      vol += w;
-    }
-  mean_num /= vol;
-  mean_exact /= vol;
-  double ep = 0.0;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const double dp = (p(i + g, j + g, k) - mean_num) - (exact_p(i, j) - mean_exact);
-      ep += dp * dp;
-    }
-  return {std::sqrt(eu / count), std::sqrt(ep / (static_cast<double>(nx) * ny))};
-}
+// RMS errors of u, v and of the mean-free p against the exact vortex (taylor_green_setup.hpp).
+using TgErrors = test::tg::Errors;
+TgErrors taylor_green_errors(const TgSolver& s, double nu) { return test::tg::taylor_green_errors(s, nu, true); }
 
 // The box [0.4, 0.4 + 2] × [−0.3, −0.3 + 2] (the boundary fluxes of the vortex do not vanish
 // on its faces) × 2 periodic cells along z; Dirichlet faces from the exact solution; dt ∝ h

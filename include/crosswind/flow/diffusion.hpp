@@ -109,8 +109,9 @@ void launch_viscous_term(const Exec& exec, const grid::RectilinearGrid<MemorySpa
     CROSSWIND_REQUIRE(static_cast<int>(nu_t.extent(d)) == grid.cells(d) + 2 * g,
                       "viscous_term: nu_t is not a Cell field along axis {}", d);
   }
+  using scalar = typename FieldView::non_const_value_type;
   ViscousTermKernel<C, FieldView, metric> kernel{
-      nu, u, v, w, nu_t, out, grid.centres(0), grid.centres(1), grid.centres(2), grid.widths(0), grid.widths(1),
+      static_cast<scalar>(nu), u, v, w, nu_t, out, grid.centres(0), grid.centres(1), grid.centres(2), grid.widths(0), grid.widths(1),
       grid.widths(2), g};
   static const char* labels[3] = {"crosswind::flow::viscous_term_u", "crosswind::flow::viscous_term_v",
                                   "crosswind::flow::viscous_term_w"};

@@ -79,15 +79,28 @@ struct LesParams {
 ///                    the distance to the nearest no-slip face of the box, which
 ///                    `set_wall_distance` may replace (e.g. by an immersed body's)
 /// \tparam Inflow     the velocity of the Dirichlet faces (boundary/inflow_contract.hpp)
+/// \tparam MemSpace   where the grid and the fields live
+/// \tparam Scalar     the value type of the fields, the AB2 history, the Poisson work vectors
+///                    and the multigrid levels (double or float; float halves the bytes each
+///                    kernel moves). The kernels compute in Scalar; the reductions (divergence
+///                    maxima, fluxes, energy, the solver's inner products) accumulate in
+///                    double; the parameters, time and dt stay double on the host. The grid
+///                    metrics stay double: they are 1-D Views of n + 2g values per axis, whose
+///                    traffic is negligible next to the 3-D fields, and keeping them double
+///                    keeps the grid type (and everything built on it) independent of Scalar;
+///                    kernels round them to Scalar where they use them. Last, so that every
+///                    spelling written before it existed (LesSolver<C>, <C, S>, <C, S, Inflow>,
+///                    <C, S, Inflow, Mem>) still means double.
 template <class Convection, class Sgs = sgs::NoModel, class Inflow = UniformInflow,
-          class MemSpace = Kokkos::DefaultExecutionSpace::memory_space>
+          class MemSpace = Kokkos::DefaultExecutionSpace::memory_space, class Scalar = double>
 class LesSolver {
 public:
   using memory_space = MemSpace;
+  using scalar_type = Scalar;
   using grid_type = grid::RectilinearGrid<MemSpace>;
-  using fields_type = grid::StaggeredFields<double, MemSpace>;
-  using field_type = grid::Field<double, MemSpace>;
-  using boundary_type = BoundaryConditions<Inflow, MemSpace>;
+  using fields_type = grid::StaggeredFields<Scalar, MemSpace>;
+  using field_type = grid::Field<Scalar, MemSpace>;
+  using boundary_type = BoundaryConditions<Inflow, MemSpace, Scalar>;
 
   /// A box whose non-periodic faces are stationary no-slip walls.
   LesSolver(const grid_type& grid, const LesParams& params, const Convection& scheme = {}, const Sgs& model = {})
@@ -107,8 +120,8 @@ public:
         pressure_boundary_(boundary.pressure()),
         cg_(grid, pressure_boundary_, params.poisson),
         projection_(grid, pressure_boundary_),
-        phi_(grid::make_field<grid::Cell>(grid, "flow::les_phi")),
-        rhs_(grid::make_field<grid::Cell>(grid, "flow::les_rhs")) {
+        phi_(grid::make_field<grid::Cell, Scalar>(grid, "flow::les_phi")),
+        rhs_(grid::make_field<grid::Cell, Scalar>(grid, "flow::les_rhs")) {
     CROSSWIND_REQUIRE(params.nu >= 0.0 && std::isfinite(params.nu), "les: nu must be finite and >= 0, got {}",
                       params.nu);
     static_assert(convection::check_valid_convection_scheme<Convection>());
@@ -119,18 +132,18 @@ public:
       CROSSWIND_REQUIRE(grid.cells(d) >= 2 * grid.ghosts(), "les: the {} axis has {} cells, fewer than twice the {} ghost layers",
                         "xyz"[d], grid.cells(d), grid.ghosts());
     if constexpr (Sgs::needs_wall_distance) {
-      wall_ = grid::make_field<grid::Cell>(grid, "flow::les_wall_distance");
+      wall_ = grid::make_field<grid::Cell, Scalar>(grid, "flow::les_wall_distance");
       fill_box_wall_distance();
     }
-    rhs_now_[0] = grid::make_field<grid::FaceX>(grid, "flow::les_R_u");
-    rhs_now_[1] = grid::make_field<grid::FaceY>(grid, "flow::les_R_v");
-    rhs_now_[2] = grid::make_field<grid::FaceZ>(grid, "flow::les_R_w");
-    rhs_old_[0] = grid::make_field<grid::FaceX>(grid, "flow::les_Rold_u");
-    rhs_old_[1] = grid::make_field<grid::FaceY>(grid, "flow::les_Rold_v");
-    rhs_old_[2] = grid::make_field<grid::FaceZ>(grid, "flow::les_Rold_w");
-    visc_[0] = grid::make_field<grid::FaceX>(grid, "flow::les_D_u");
-    visc_[1] = grid::make_field<grid::FaceY>(grid, "flow::les_D_v");
-    visc_[2] = grid::make_field<grid::FaceZ>(grid, "flow::les_D_w");
+    rhs_now_[0] = grid::make_field<grid::FaceX, Scalar>(grid, "flow::les_R_u");
+    rhs_now_[1] = grid::make_field<grid::FaceY, Scalar>(grid, "flow::les_R_v");
+    rhs_now_[2] = grid::make_field<grid::FaceZ, Scalar>(grid, "flow::les_R_w");
+    rhs_old_[0] = grid::make_field<grid::FaceX, Scalar>(grid, "flow::les_Rold_u");
+    rhs_old_[1] = grid::make_field<grid::FaceY, Scalar>(grid, "flow::les_Rold_v");
+    rhs_old_[2] = grid::make_field<grid::FaceZ, Scalar>(grid, "flow::les_Rold_w");
+    visc_[0] = grid::make_field<grid::FaceX, Scalar>(grid, "flow::les_D_u");
+    visc_[1] = grid::make_field<grid::FaceY, Scalar>(grid, "flow::les_D_v");
+    visc_[2] = grid::make_field<grid::FaceZ, Scalar>(grid, "flow::les_D_w");
     for (int d = 0; d < 3; ++d) {
       double m = grid.axis(d).width(0);
       for (int i = 1; i < grid.cells(d); ++i) m = std::min(m, grid.axis(d).width(i));
@@ -165,7 +178,7 @@ public:
     sample<grid::FaceX>(fields_.u, fu);
     sample<grid::FaceY>(fields_.v, fv);
     sample<grid::FaceZ>(fields_.w, fw);
-    Kokkos::deep_copy(fields_.p, 0.0);
+    Kokkos::deep_copy(fields_.p, Scalar(0));
     const typename MemSpace::execution_space exec;
     bc_.set_normal_velocity(exec, fields_.u, fields_.v, fields_.w, 0.0);
     fill_velocity_ghosts(exec, 0.0);
@@ -221,7 +234,7 @@ public:
     projection_.divergence(exec, f.u, f.v, f.w, rhs_);
     status.max_divergence_predictor = max_abs(exec, rhs_);
     if (!params_.warm_start || steps_ == 0)
-      Kokkos::deep_copy(exec, phi_, 0.0);
+      Kokkos::deep_copy(exec, phi_, Scalar(0));
     else if (dt != dt_old_)
       add_scaled(exec, phi_, (dt / dt_old_) * (dt / dt_old_) - 1.0, phi_);  // ψ ∝ dt² ∂p/∂t
     status.poisson = cg_.solve(exec, rhs_, phi_);
@@ -276,7 +289,8 @@ public:
   }
 
   template <int C, class Exec>
-  void predictor(const Exec& exec, const field_type& q, double dt, double a, double b) {
+  void predictor(const Exec& exec, const field_type& q, double dt_in, double a_in, double b_in) {
+    const Scalar dt = static_cast<Scalar>(dt_in), a = static_cast<Scalar>(a_in), b = static_cast<Scalar>(b_in);
     const int g = grid_.ghosts();
     int lo[3] = {g, g, g}, hi[3] = {g + grid_.cells(0), g + grid_.cells(1), g + grid_.cells(2)};
     if (grid_.periodic(C))
@@ -286,7 +300,7 @@ public:
     const auto R = rhs_now_[C], Rold = rhs_old_[C], Dv = visc_[C];
     const auto p = fields_.p;
     const auto xc = grid_.centres(C);
-    const double force = params_.body_force[C];
+    const Scalar force = static_cast<Scalar>(params_.body_force[C]);
     static const char* labels[3] = {"crosswind::flow::LesSolver::predictor_u", "crosswind::flow::LesSolver::predictor_v",
                                     "crosswind::flow::LesSolver::predictor_w"};
     crosswind::detail::for_each_cell(
@@ -294,8 +308,8 @@ public:
         KOKKOS_LAMBDA(const int i, const int j, const int k) {
           const int s = C == 0 ? i : (C == 1 ? j : k);
           const int im = C == 0 ? i - 1 : i, jm = C == 1 ? j - 1 : j, km = C == 2 ? k - 1 : k;
-          const double grad_p = (p(i, j, k) - p(im, jm, km)) / (xc(s) - xc(s - 1));
-          const double r = -R(i, j, k) + Dv(i, j, k) + force;
+          const Scalar grad_p = (p(i, j, k) - p(im, jm, km)) / static_cast<Scalar>(xc(s) - xc(s - 1));
+          const Scalar r = -R(i, j, k) + Dv(i, j, k) + force;
           q(i, j, k) += dt * (a * r - b * Rold(i, j, k) - grad_p);
           Rold(i, j, k) = r;
         });
@@ -303,7 +317,8 @@ public:
 
   /// to += scale · from on the interior cells.
   template <class Exec>
-  void add_scaled(const Exec& exec, const field_type& from, double scale, const field_type& to) const {
+  void add_scaled(const Exec& exec, const field_type& from, double scale_in, const field_type& to) const {
+    const Scalar scale = static_cast<Scalar>(scale_in);
     crosswind::detail::for_each_cell(
         "crosswind::flow::LesSolver::add_scaled", exec, cg_.op().interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k) { to(i, j, k) += scale * from(i, j, k); });
@@ -314,7 +329,7 @@ public:
     return crosswind::detail::max_cells(
         "crosswind::flow::LesSolver::max_abs", exec, cg_.op().interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
-          const double x = math::abs(a(i, j, k));
+          const double x = static_cast<double>(math::abs(a(i, j, k)));
           acc = x > acc ? x : acc;
         });
   }
@@ -325,7 +340,7 @@ public:
         {0, 0, 0}, {static_cast<int>(a.extent(0)), static_cast<int>(a.extent(1)), static_cast<int>(a.extent(2))}};
     return crosswind::detail::max_cells(
         "crosswind::flow::LesSolver::max_abs_all", exec, all, KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
-          const double x = math::abs(a(i, j, k));
+          const double x = static_cast<double>(math::abs(a(i, j, k)));
           acc = x > acc ? x : acc;
         });
   }
@@ -339,7 +354,8 @@ public:
           const int t = C == 0 ? i : (C == 1 ? j : k);
           const double len = xc(t) - xc(t - 1);
           const double vol = len * (C == 0 ? 1.0 : w0(i)) * (C == 1 ? 1.0 : w1(j)) * (C == 2 ? 1.0 : w2(k));
-          acc += vol * q(i, j, k) * q(i, j, k);
+          const double qv = static_cast<double>(q(i, j, k));
+          acc += vol * qv * qv;
         });
   }
 
@@ -365,7 +381,7 @@ private:
             const double plane = f % 2 ? a.node(a.cells()) : a.node(0);
             dist = std::min(dist, std::abs(x[f / 2] - plane));
           }
-          h(i, j, k) = dist;
+          h(i, j, k) = static_cast<Scalar>(dist);
         }
     Kokkos::deep_copy(wall_, h);
   }
@@ -382,7 +398,7 @@ private:
     };
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
-        for (int i = 0; i < n[0]; ++i) h(i + g, j + g, k + g) = fn(coord(0, i), coord(1, j), coord(2, k));
+        for (int i = 0; i < n[0]; ++i) h(i + g, j + g, k + g) = static_cast<Scalar>(fn(coord(0, i), coord(1, j), coord(2, k)));
     Kokkos::deep_copy(q, h);
   }
 
@@ -394,8 +410,8 @@ private:
   grid::LocalHalo<MemSpace> halo_;
   boundary_type bc_;
   poisson::PoissonBoundary pressure_boundary_;
-  poisson::ConjugateGradient<MemSpace> cg_;
-  poisson::Projection<MemSpace> projection_;
+  poisson::ConjugateGradient<MemSpace, Scalar> cg_;
+  poisson::Projection<MemSpace, Scalar> projection_;
   field_type phi_, rhs_, wall_;  // ψ = dt φ (kept: the next step's first guess), D u*, wall distance
   field_type rhs_now_[3], rhs_old_[3], visc_[3];
   double min_width_[3]{};

@@ -20,8 +20,23 @@
 /// Singular problems (no Dirichlet face): f' is f less its volume-weighted mean (the
 /// compatible part of f), every z is made mean-free, and the solution's mean is set to 0
 /// on return. Otherwise f' = f.
+///
+/// Scalar type. The fields, work vectors and multigrid levels are Scalar; the inner products
+/// and norms accumulate in double. The attainable relative residual is bounded below by the
+/// round-off of L itself: at best a few epsilon(Scalar), ~1e-6 in float and ~1e-15 in double
+/// (`residual_floor`), and more where ||f'|| is small next to the terms of L phi (round-off
+/// of order epsilon ||L|| ||phi||, e.g. a nearly divergence-free predictor on a fine grid:
+/// measured ~1e-5 relative in float on 32² cells). So the iteration also stops (1) once the
+/// relative residual is at or below `residual_floor`, and (2) once it stagnates near
+/// round-off: below 1e3 x residual_floor and not halved over the last `stagnation_window`
+/// iterations. `converged` still means relative_residual <= the requested tolerance; a
+/// float solve asked for more than it can give returns converged = false after a few
+/// iterations instead of running to max_iterations. (In double both rules only act below
+/// ~2e-12, where a multigrid-preconditioned CG gains an order per iteration or so.)
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Kokkos_Core.hpp>
 
@@ -53,28 +68,35 @@ struct SolverParams {
 /// The constructor builds the multigrid hierarchy and allocates every work array; `solve`
 /// allocates nothing. `solve` launches its kernels on the given execution space and
 /// blocks on each reduction (two or three per iteration, one scalar each to the host).
-template <class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space>
+template <class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space, class Scalar = double>
 class ConjugateGradient {
 public:
   using memory_space = MemorySpace;
-  using field_type = grid::Field<double, MemorySpace>;
+  using scalar_type = Scalar;
+  using field_type = grid::Field<Scalar, MemorySpace>;
+
+  /// The attainable relative residual of Scalar (file comment): 8 epsilon, 9.5e-7 in float,
+  /// 1.8e-15 in double.
+  static constexpr double residual_floor = 8.0 * static_cast<double>(std::numeric_limits<Scalar>::epsilon());
+  /// Iterations over which a residual below 1e3 x residual_floor must halve to go on.
+  static constexpr int stagnation_window = 5;
   using grid_type = grid::RectilinearGrid<MemorySpace>;
 
   ConjugateGradient(const grid_type& grid, const PoissonBoundary& boundary, const SolverParams& params = {})
       : params_(params),
         op_(grid, boundary),
         mg_(grid, boundary, params.multigrid),
-        r_(grid::make_field<grid::Cell>(grid, "poisson::cg_r")),
-        z_(grid::make_field<grid::Cell>(grid, "poisson::cg_z")),
-        p_(grid::make_field<grid::Cell>(grid, "poisson::cg_p")),
-        q_(grid::make_field<grid::Cell>(grid, "poisson::cg_q")) {
+        r_(grid::make_field<grid::Cell, Scalar>(grid, "poisson::cg_r")),
+        z_(grid::make_field<grid::Cell, Scalar>(grid, "poisson::cg_z")),
+        p_(grid::make_field<grid::Cell, Scalar>(grid, "poisson::cg_p")),
+        q_(grid::make_field<grid::Cell, Scalar>(grid, "poisson::cg_q")) {
     CROSSWIND_REQUIRE(params.relative_tolerance > 0.0, "poisson: relative_tolerance must be positive, got {}",
                       params.relative_tolerance);
     CROSSWIND_REQUIRE(params.max_iterations >= 1, "poisson: max_iterations must be >= 1, got {}", params.max_iterations);
   }
 
-  const PoissonOperator<MemorySpace>& op() const { return op_; }
-  const MultigridPreconditioner<MemorySpace>& preconditioner() const { return mg_; }
+  const PoissonOperator<MemorySpace, Scalar>& op() const { return op_; }
+  const MultigridPreconditioner<MemorySpace, Scalar>& preconditioner() const { return mg_; }
   const SolverParams& params() const { return params_; }
 
   /// \brief Solves L phi = rhs; phi holds the initial guess on entry.
@@ -91,7 +113,7 @@ public:
     const double f_norm = op_.norm(exec, r);
     SolveStatus status;
     if (!(f_norm > 0.0)) {
-      Kokkos::deep_copy(exec, phi, 0.0);
+      Kokkos::deep_copy(exec, phi, Scalar(0));
       status.converged = true;
       return status;
     }
@@ -100,10 +122,12 @@ public:
     double r_norm = op_.norm(exec, r);
     status.relative_residual = r_norm / f_norm;
     const double tol = params_.relative_tolerance;
-    if (status.relative_residual > tol) {
+    const double stop = std::max(tol, residual_floor);  // below the floor the residual is round-off
+    if (status.relative_residual > stop) {
       precondition(exec, singular);
       Kokkos::deep_copy(exec, p, z);
       double rz = op_.dot(exec, r, z);
+      double history[stagnation_window] = {};  // the last relative residuals, a ring
       while (status.iterations < params_.max_iterations) {
         op_.apply(exec, p, q);
         const double alpha = rz / op_.dot(exec, p, q);
@@ -111,18 +135,23 @@ public:
         ++status.iterations;
         r_norm = rr > 0.0 ? std::sqrt(rr) : 0.0;
         status.relative_residual = r_norm / f_norm;
-        if (status.relative_residual <= tol) break;
+        if (status.relative_residual <= stop) break;
+        double& earlier = history[status.iterations % stagnation_window];
+        if (status.iterations > stagnation_window && status.relative_residual < 1e3 * residual_floor &&
+            status.relative_residual > 0.5 * earlier)
+          break;  // stagnated at round-off
+        earlier = status.relative_residual;
         precondition(exec, singular);
         double rz_new = 0.0, zq = 0.0;
         crosswind::detail::sum2_cells(
             "crosswind::poisson::ConjugateGradient::dots", exec, op_.interior_box(),
             KOKKOS_LAMBDA(const int i, const int j, const int k, double& a, double& b) {
-              const double v = st.volume(i, j, k);
-              a += v * r(i, j, k) * z(i, j, k);
-              b += v * z(i, j, k) * q(i, j, k);
+              const Scalar v = st.volume(i, j, k);
+              a += static_cast<double>(v * r(i, j, k) * z(i, j, k));
+              b += static_cast<double>(v * z(i, j, k) * q(i, j, k));
             },
             rz_new, zq);
-        const double beta = -alpha * zq / rz;
+        const Scalar beta = static_cast<Scalar>(-alpha * zq / rz);
         rz = rz_new;
         crosswind::detail::for_each_cell(
             "crosswind::poisson::ConjugateGradient::direction", exec, op_.interior_box(),
@@ -148,7 +177,8 @@ public:
   }
 
   template <class Exec>
-  void axpy(const Exec& exec, const field_type& y, double a, const field_type& x) const {
+  void axpy(const Exec& exec, const field_type& y, double a_in, const field_type& x) const {
+    const Scalar a = static_cast<Scalar>(a_in);
     crosswind::detail::for_each_cell(
         "crosswind::poisson::ConjugateGradient::axpy", exec, op_.interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k) { y(i, j, k) += a * x(i, j, k); });
@@ -157,22 +187,23 @@ public:
   // phi += alpha p, r -= alpha q, and returns <r, r> of the updated r (one pass; blocks).
   template <class Exec>
   double update(const Exec& exec, const field_type& phi, const field_type& p, const field_type& r,
-                const field_type& q, double alpha) const {
+                const field_type& q, double alpha_in) const {
     const auto st = op_.stencil();
+    const Scalar alpha = static_cast<Scalar>(alpha_in);
     return crosswind::detail::sum_cells(
         "crosswind::poisson::ConjugateGradient::update", exec, op_.interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
           phi(i, j, k) += alpha * p(i, j, k);
-          const double rn = r(i, j, k) - alpha * q(i, j, k);
+          const Scalar rn = r(i, j, k) - alpha * q(i, j, k);
           r(i, j, k) = rn;
-          acc += st.volume(i, j, k) * rn * rn;
+          acc += static_cast<double>(st.volume(i, j, k) * rn * rn);
         });
   }
 
 private:
   SolverParams params_;
-  PoissonOperator<MemorySpace> op_;
-  MultigridPreconditioner<MemorySpace> mg_;
+  PoissonOperator<MemorySpace, Scalar> op_;
+  MultigridPreconditioner<MemorySpace, Scalar> mg_;
   field_type r_, z_, p_, q_;
 };
 

@@ -73,13 +73,18 @@ struct MultigridParams {
 /// Built once from the grid (all levels and work arrays are allocated in the
 /// constructor); `apply` launches kernels on the given execution space and blocks only on
 /// a singular coarsest level (a mean reduction there).
-template <class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space>
+/// \tparam Scalar the value type of every level's fields, stencil coefficients and
+///         prolongation weights (the smoothers compute in it); the level grids' metrics stay
+///         double, the coefficients being computed from them in double and then rounded.
+template <class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space, class Scalar = double>
 class MultigridPreconditioner {
 public:
   using memory_space = MemorySpace;
-  using field_type = grid::Field<double, MemorySpace>;
+  using scalar_type = Scalar;
+  using field_type = grid::Field<Scalar, MemorySpace>;
   using grid_type = grid::RectilinearGrid<MemorySpace>;
-  using operator_type = PoissonOperator<MemorySpace>;
+  using operator_type = PoissonOperator<MemorySpace, Scalar>;
+  using stencil_type = typename operator_type::stencil_type;
 
   MultigridPreconditioner(const grid_type& grid, const PoissonBoundary& boundary, const MultigridParams& params = {})
       : params_(params) {
@@ -106,7 +111,7 @@ public:
       levels_.push_back(std::make_unique<Level>(coarse, boundary, static_cast<int>(levels_.size())));
       build_transfer(fine, *levels_.back(), halve, boundary);
     }
-    if (levels_.size() == 1) levels_[0]->b = grid::make_field<grid::Cell>(grid, "poisson::mg_b_0");
+    if (levels_.size() == 1) levels_[0]->b = grid::make_field<grid::Cell, Scalar>(grid, "poisson::mg_b_0");
     int n_max = 1;
     for (int d = 0; d < 3; ++d) n_max = std::max(n_max, levels_.back()->grid.cells(d));
     coarsest_sweeps_ = params.coarsest_sweeps > 0 ? params.coarsest_sweeps : std::clamp(2 * n_max * n_max, 20, 2000);
@@ -158,7 +163,7 @@ public:
 
 private:
   using index_view = Kokkos::View<int*, MemorySpace>;
-  using weight_view = Kokkos::View<double*, MemorySpace>;
+  using weight_view = Kokkos::View<Scalar*, MemorySpace>;
 
   struct Level {
     grid_type grid;
@@ -176,10 +181,10 @@ private:
           op(g, boundary),
           // Level 0 solves for the caller's z with the caller's r: it needs no x, b of its own
           // (b is added in the constructor when level 0 is also the coarsest).
-          x(index == 0 ? field_type() : grid::make_field<grid::Cell>(g, "poisson::mg_x_" + std::to_string(index))),
-          b(index == 0 ? field_type() : grid::make_field<grid::Cell>(g, "poisson::mg_b_" + std::to_string(index))),
-          r(grid::make_field<grid::Cell>(g, "poisson::mg_r_" + std::to_string(index))),
-          t(grid::make_field<grid::Cell>(g, "poisson::mg_t_" + std::to_string(index))) {}
+          x(index == 0 ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_x_" + std::to_string(index))),
+          b(index == 0 ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_b_" + std::to_string(index))),
+          r(grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_r_" + std::to_string(index))),
+          t(grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_t_" + std::to_string(index))) {}
   };
 
   bool choose_axes(const grid_type& g, std::array<bool, 3>& halve) const {
@@ -228,13 +233,13 @@ private:
       auto hwo = Kokkos::create_mirror_view(w_own), hwn = Kokkos::create_mirror_view(w_nb);
       for (int s = 0; s < nf + 2 * gf; ++s) {
         ho(s) = hn(s) = gc;
-        hwo(s) = hwn(s) = 0.0;
+        hwo(s) = hwn(s) = Scalar(0);
       }
       for (int i = 0; i < nf; ++i) {
         const int s = i + gf;
         if (!halve[d]) {
           ho(s) = hn(s) = i + gc;
-          hwo(s) = 1.0;
+          hwo(s) = Scalar(1);
           continue;
         }
         const int I = i / 2;
@@ -244,20 +249,22 @@ private:
         if (J >= 0 && J < nc) {
           const double xJ = ca.centre(J);
           hn(s) = J + gc;
-          hwn(s) = (xf - xC) / (xJ - xC);
-          hwo(s) = 1.0 - hwn(s);
+          const double wn = (xf - xC) / (xJ - xC);
+          hwn(s) = static_cast<Scalar>(wn);
+          hwo(s) = static_cast<Scalar>(1.0 - wn);
         } else {
           const BoundaryKind kind = J < 0 ? boundary.lo[d] : boundary.hi[d];
           if (kind == BoundaryKind::periodic) {
             const double xJ = J < 0 ? ca.centre(nc - 1) - ca.length() : ca.centre(0) + ca.length();
             hn(s) = J + gc;  // a periodic ghost of the coarse field
-            hwn(s) = (xf - xC) / (xJ - xC);
-            hwo(s) = 1.0 - hwn(s);
+            const double wn = (xf - xC) / (xJ - xC);
+            hwn(s) = static_cast<Scalar>(wn);
+            hwo(s) = static_cast<Scalar>(1.0 - wn);
           } else if (kind == BoundaryKind::dirichlet) {
             const double xw = J < 0 ? ca.lo() : ca.hi();
-            hwo(s) = (xf - xw) / (xC - xw);
+            hwo(s) = static_cast<Scalar>((xf - xw) / (xC - xw));
           } else {
-            hwo(s) = 1.0;
+            hwo(s) = Scalar(1);
           }
         }
       }
@@ -309,7 +316,7 @@ public:
   }
 
   // Line (p1, 2 h2 + parity) of the colour along d: the Thomas algorithm, cp and dp as work.
-  KOKKOS_INLINE_FUNCTION static void solve_line(const detail::Stencil<MemorySpace>& st, const field_type& b,
+  KOKKOS_INLINE_FUNCTION static void solve_line(const stencil_type& st, const field_type& b,
                                                 const field_type& x, const field_type& cp, const field_type& dp, int d,
                                                 int colour, int p1, int h2) {
     const int g = st.g, n = st.n[d];
@@ -319,27 +326,27 @@ public:
       int c[3];
       c[e1] = p1 + g;
       c[e2] = p2 + g;
-      const double* lo = st.lo[d].data();
-      const double* hi = st.hi[d].data();
+      const Scalar* lo = st.lo[d].data();
+      const Scalar* hi = st.hi[d].data();
       // Forward elimination: cp = sup / m, dp = (rhs - sub dp_prev) / m.
-      double cp_prev = 0.0, dp_prev = 0.0;
+      Scalar cp_prev = Scalar(0), dp_prev = Scalar(0);
       for (int s = g; s < g + n; ++s) {
         c[d] = s;
         const int i = c[0], j = c[1], k = c[2];
-        double rhs = st.off_diagonal(x, i, j, k) - st.off_diagonal_along(x, i, j, k, d) - b(i, j, k);
-        const double sub = s > g ? -lo[s] : 0.0, sup = s < g + n - 1 ? -hi[s] : 0.0;
-        if (s == g && lo[s] != 0.0) rhs += lo[s] * (d == 0 ? x(i - 1, j, k) : (d == 1 ? x(i, j - 1, k) : x(i, j, k - 1)));
-        if (s == g + n - 1 && hi[s] != 0.0)
+        Scalar rhs = st.off_diagonal(x, i, j, k) - st.off_diagonal_along(x, i, j, k, d) - b(i, j, k);
+        const Scalar sub = s > g ? -lo[s] : Scalar(0), sup = s < g + n - 1 ? -hi[s] : Scalar(0);
+        if (s == g && lo[s] != Scalar(0)) rhs += lo[s] * (d == 0 ? x(i - 1, j, k) : (d == 1 ? x(i, j - 1, k) : x(i, j, k - 1)));
+        if (s == g + n - 1 && hi[s] != Scalar(0))
           rhs += hi[s] * (d == 0 ? x(i + 1, j, k) : (d == 1 ? x(i, j + 1, k) : x(i, j, k + 1)));
-        const double m = st.diagonal(i, j, k) - sub * cp_prev;
-        const double inv = 1.0 / m;  // one division: cp = sup / m, dp = (rhs - sub dp_prev) / m
+        const Scalar m = st.diagonal(i, j, k) - sub * cp_prev;
+        const Scalar inv = Scalar(1) / m;  // one division: cp = sup / m, dp = (rhs - sub dp_prev) / m
         cp_prev = sup * inv;
         dp_prev = (rhs - sub * dp_prev) * inv;
         cp(i, j, k) = cp_prev;
         dp(i, j, k) = dp_prev;
       }
       // Back substitution.
-      double next = 0.0;
+      Scalar next = Scalar(0);
       for (int s = g + n - 1; s >= g; --s) {
         c[d] = s;
         const int i = c[0], j = c[1], k = c[2];
@@ -441,31 +448,31 @@ public:
           const int k = pk + g;
           // Lines (j, k) of the colour: (j - g) + pk has the colour's parity.
           const int j0 = g + ((pk + colour) & 1);
-          const double* lo = st.lo[0].data();
-          const double* hi = st.hi[0].data();
-          const double* cy = st.centre[1].data();
-          const double* ly = st.lo[1].data();
-          const double* hy = st.hi[1].data();
-          const double cz = st.centre[2](k), lz = st.lo[2](k), hz = st.hi[2](k);
+          const Scalar* lo = st.lo[0].data();
+          const Scalar* hi = st.hi[0].data();
+          const Scalar* cy = st.centre[1].data();
+          const Scalar* ly = st.lo[1].data();
+          const Scalar* hy = st.hi[1].data();
+          const Scalar cz = st.centre[2](k), lz = st.lo[2](k), hz = st.hi[2](k);
           for (int s = g; s < g + n; ++s) {
-            const double sub = s > g ? -lo[s] : 0.0, sup = s < g + n - 1 ? -hi[s] : 0.0;
-            const double lo_end = s == g ? lo[s] : 0.0, hi_end = s == g + n - 1 ? hi[s] : 0.0;
-            const double cx = st.centre[0](s);
+            const Scalar sub = s > g ? -lo[s] : Scalar(0), sup = s < g + n - 1 ? -hi[s] : Scalar(0);
+            const Scalar lo_end = s == g ? lo[s] : Scalar(0), hi_end = s == g + n - 1 ? hi[s] : Scalar(0);
+            const Scalar cx = st.centre[0](s);
             for (int j = j0; j < g + ny; j += 2) {
-              double rhs = (ly[j] != 0.0 ? ly[j] * x(s, j - 1, k) : 0.0) + (hy[j] != 0.0 ? hy[j] * x(s, j + 1, k) : 0.0) +
-                           (lz != 0.0 ? lz * x(s, j, k - 1) : 0.0) + (hz != 0.0 ? hz * x(s, j, k + 1) : 0.0) - b(s, j, k);
-              rhs += lo_end != 0.0 ? lo_end * x(s - 1, j, k) : 0.0;
-              rhs += hi_end != 0.0 ? hi_end * x(s + 1, j, k) : 0.0;
-              const double cp_prev = s > g ? cp(s - 1, j, k) : 0.0;
-              const double dp_prev = s > g ? dp(s - 1, j, k) : 0.0;
-              const double m = (cx + cy[j] + cz) - sub * cp_prev;
-              const double inv = 1.0 / m;
+              Scalar rhs = (ly[j] != Scalar(0) ? ly[j] * x(s, j - 1, k) : Scalar(0)) + (hy[j] != Scalar(0) ? hy[j] * x(s, j + 1, k) : Scalar(0)) +
+                           (lz != Scalar(0) ? lz * x(s, j, k - 1) : Scalar(0)) + (hz != Scalar(0) ? hz * x(s, j, k + 1) : Scalar(0)) - b(s, j, k);
+              rhs += lo_end != Scalar(0) ? lo_end * x(s - 1, j, k) : Scalar(0);
+              rhs += hi_end != Scalar(0) ? hi_end * x(s + 1, j, k) : Scalar(0);
+              const Scalar cp_prev = s > g ? cp(s - 1, j, k) : Scalar(0);
+              const Scalar dp_prev = s > g ? dp(s - 1, j, k) : Scalar(0);
+              const Scalar m = (cx + cy[j] + cz) - sub * cp_prev;
+              const Scalar inv = Scalar(1) / m;
               cp(s, j, k) = sup * inv;
               dp(s, j, k) = (rhs - sub * dp_prev) * inv;
             }
           }
           for (int j = j0; j < g + ny; j += 2) {
-            double next = 0.0;
+            Scalar next = Scalar(0);
             for (int s = g + n - 1; s >= g; --s) {
               next = dp(s, j, k) - cp(s, j, k) * next;
               x(s, j, k) = next;
@@ -490,33 +497,33 @@ public:
           const int e = pe + g;
           // Lines (i, e) of the colour: (i - g) + pe has the colour's parity.
           const int i0 = g + ((pe + colour) & 1);
-          const double* lo = st.lo[D].data();
-          const double* hi = st.hi[D].data();
-          const double* cx = st.centre[0].data();
-          const double* lx = st.lo[0].data();
-          const double* hx = st.hi[0].data();
-          const double ce = st.centre[E](e), le = st.lo[E](e), he = st.hi[E](e);
-          auto at = [&](const field_type& f, int i, int s, int t) -> double& {
+          const Scalar* lo = st.lo[D].data();
+          const Scalar* hi = st.hi[D].data();
+          const Scalar* cx = st.centre[0].data();
+          const Scalar* lx = st.lo[0].data();
+          const Scalar* hx = st.hi[0].data();
+          const Scalar ce = st.centre[E](e), le = st.lo[E](e), he = st.hi[E](e);
+          auto at = [&](const field_type& f, int i, int s, int t) -> Scalar& {
             // s along D, t along E
             return D == 1 ? f(i, s, t) : f(i, t, s);
           };
           for (int s = g; s < g + n; ++s) {
-            const double sub = s > g ? -lo[s] : 0.0, sup = s < g + n - 1 ? -hi[s] : 0.0;
-            const double lo_end = s == g ? lo[s] : 0.0, hi_end = s == g + n - 1 ? hi[s] : 0.0;
-            const double cd = st.centre[D](s);
+            const Scalar sub = s > g ? -lo[s] : Scalar(0), sup = s < g + n - 1 ? -hi[s] : Scalar(0);
+            const Scalar lo_end = s == g ? lo[s] : Scalar(0), hi_end = s == g + n - 1 ? hi[s] : Scalar(0);
+            const Scalar cd = st.centre[D](s);
             CROSSWIND_SIMD
             for (int i = i0; i < g + nx; i += 2) {
-              const double xm = at(x, i - 1, s, e), xp = at(x, i + 1, s, e);
-              const double em = at(x, i, s, e - 1), ep = at(x, i, s, e + 1);
-              const double dm = at(x, i, s - 1, e), dpl = at(x, i, s + 1, e);
-              double rhs = (lx[i] != 0.0 ? lx[i] * xm : 0.0) + (hx[i] != 0.0 ? hx[i] * xp : 0.0) +
-                           (le != 0.0 ? le * em : 0.0) + (he != 0.0 ? he * ep : 0.0) - at(b, i, s, e);
-              rhs += lo_end != 0.0 ? lo_end * dm : 0.0;
-              rhs += hi_end != 0.0 ? hi_end * dpl : 0.0;
-              const double cp_prev = s > g ? at(cp, i, s - 1, e) : 0.0;
-              const double dp_prev = s > g ? at(dp, i, s - 1, e) : 0.0;
-              const double m = (cx[i] + (D == 1 ? cd : ce) + (D == 1 ? ce : cd)) - sub * cp_prev;
-              const double inv = 1.0 / m;
+              const Scalar xm = at(x, i - 1, s, e), xp = at(x, i + 1, s, e);
+              const Scalar em = at(x, i, s, e - 1), ep = at(x, i, s, e + 1);
+              const Scalar dm = at(x, i, s - 1, e), dpl = at(x, i, s + 1, e);
+              Scalar rhs = (lx[i] != Scalar(0) ? lx[i] * xm : Scalar(0)) + (hx[i] != Scalar(0) ? hx[i] * xp : Scalar(0)) +
+                           (le != Scalar(0) ? le * em : Scalar(0)) + (he != Scalar(0) ? he * ep : Scalar(0)) - at(b, i, s, e);
+              rhs += lo_end != Scalar(0) ? lo_end * dm : Scalar(0);
+              rhs += hi_end != Scalar(0) ? hi_end * dpl : Scalar(0);
+              const Scalar cp_prev = s > g ? at(cp, i, s - 1, e) : Scalar(0);
+              const Scalar dp_prev = s > g ? at(dp, i, s - 1, e) : Scalar(0);
+              const Scalar m = (cx[i] + (D == 1 ? cd : ce) + (D == 1 ? ce : cd)) - sub * cp_prev;
+              const Scalar inv = Scalar(1) / m;
               at(cp, i, s, e) = sup * inv;
               at(dp, i, s, e) = (rhs - sub * dp_prev) * inv;
             }
@@ -524,7 +531,7 @@ public:
           for (int s = g + n - 1; s >= g; --s) {
             CROSSWIND_SIMD
             for (int i = i0; i < g + nx; i += 2) {
-              const double next = s < g + n - 1 ? at(x, i, s + 1, e) : 0.0;
+              const Scalar next = s < g + n - 1 ? at(x, i, s + 1, e) : Scalar(0);
               at(x, i, s, e) = at(dp, i, s, e) - at(cp, i, s, e) * next;
             }
           }
@@ -534,7 +541,7 @@ public:
   template <class Exec>
   void cycle(const Exec& exec, int l, const field_type& b, const field_type& x) const {
     const Level& lv = *levels_[static_cast<std::size_t>(l)];
-    Kokkos::deep_copy(exec, x, 0.0);
+    Kokkos::deep_copy(exec, x, Scalar(0));
     if (l + 1 == levels()) {
       if (lv.op.singular()) {
         // Round-off leaves a tiny mean in b; the sweeps would turn it into a drift of x.
@@ -568,7 +575,7 @@ public:
         "crosswind::poisson::Multigrid::restrict", exec, coarse.op.interior_box(),
         KOKKOS_LAMBDA(const int I, const int J, const int K) {
           const int i0 = (I - gc) * hx + gf, j0 = (J - gc) * hy + gf, k0 = (K - gc) * hz + gf;
-          double s = 0.0;
+          Scalar s = Scalar(0);
           for (int c = 0; c < hz; ++c)
             for (int bb = 0; bb < hy; ++bb)
               for (int a = 0; a < hx; ++a)
@@ -590,9 +597,9 @@ public:
         "crosswind::poisson::Multigrid::prolong", exec, fine.op.interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k) {
           const int ia = ox(i), ib = nx(i), ja = oy(j), jb = ny(j), ka = oz(k), kb = nz(k);
-          const double ua = wox(i), ub = wnx(i), va = woy(j), vb = wny(j), ta = woz(k), tb = wnz(k);
-          const double lo = va * (ua * xc(ia, ja, ka) + ub * xc(ib, ja, ka)) + vb * (ua * xc(ia, jb, ka) + ub * xc(ib, jb, ka));
-          const double hi = va * (ua * xc(ia, ja, kb) + ub * xc(ib, ja, kb)) + vb * (ua * xc(ia, jb, kb) + ub * xc(ib, jb, kb));
+          const Scalar ua = wox(i), ub = wnx(i), va = woy(j), vb = wny(j), ta = woz(k), tb = wnz(k);
+          const Scalar lo = va * (ua * xc(ia, ja, ka) + ub * xc(ib, ja, ka)) + vb * (ua * xc(ia, jb, ka) + ub * xc(ib, jb, ka));
+          const Scalar hi = va * (ua * xc(ia, ja, kb) + ub * xc(ib, ja, kb)) + vb * (ua * xc(ia, jb, kb) + ub * xc(ib, jb, kb));
           x(i, j, k) += ta * lo + tb * hi;
         });
   }

@@ -71,56 +71,61 @@ namespace detail {
 
 /// The device-copyable part of the operator: per-axis 1-D stencil coefficients, read in
 /// kernels by value. Array indices follow the grid (interior cell i at index i + g).
-template <class MemorySpace>
+/// The coefficients are computed in double from the (double) grid metrics and stored in
+/// Scalar, so that a float operator does float arithmetic in its kernels.
+template <class MemorySpace, class Scalar = double>
 struct Stencil {
-  using coef_view = Kokkos::View<double*, MemorySpace>;
+  using scalar_type = Scalar;
+  using coef_view = Kokkos::View<Scalar*, MemorySpace>;
   coef_view lo[3], hi[3], centre[3], width[3];
   int n[3]{}, g = 1;
 
   template <class View>
-  KOKKOS_INLINE_FUNCTION double off_diagonal(const View& p, int i, int j, int k) const {
+  KOKKOS_INLINE_FUNCTION Scalar off_diagonal(const View& p, int i, int j, int k) const {
     // A zero coefficient (non-periodic boundary face) never uses the ghost, whatever it
     // holds (NaN included): the neighbour is read unconditionally (every array has a ghost
     // layer, so the read is in bounds) and selected away, a form that vectorises.
-    const double ax = lo[0](i), bx = hi[0](i), ay = lo[1](j), by = hi[1](j), az = lo[2](k), bz = hi[2](k);
-    const double pxm = p(i - 1, j, k), pxp = p(i + 1, j, k), pym = p(i, j - 1, k), pyp = p(i, j + 1, k),
+    const Scalar zero(0);
+    const Scalar ax = lo[0](i), bx = hi[0](i), ay = lo[1](j), by = hi[1](j), az = lo[2](k), bz = hi[2](k);
+    const Scalar pxm = p(i - 1, j, k), pxp = p(i + 1, j, k), pym = p(i, j - 1, k), pyp = p(i, j + 1, k),
                  pzm = p(i, j, k - 1), pzp = p(i, j, k + 1);
-    double s = 0.0;
-    s += ax != 0.0 ? ax * pxm : 0.0;
-    s += bx != 0.0 ? bx * pxp : 0.0;
-    s += ay != 0.0 ? ay * pym : 0.0;
-    s += by != 0.0 ? by * pyp : 0.0;
-    s += az != 0.0 ? az * pzm : 0.0;
-    s += bz != 0.0 ? bz * pzp : 0.0;
+    Scalar s = zero;
+    s += ax != zero ? ax * pxm : zero;
+    s += bx != zero ? bx * pxp : zero;
+    s += ay != zero ? ay * pym : zero;
+    s += by != zero ? by * pyp : zero;
+    s += az != zero ? az * pzm : zero;
+    s += bz != zero ? bz * pzp : zero;
     return s;
   }
   /// The two off-diagonal terms along axis d alone.
   template <class View>
-  KOKKOS_INLINE_FUNCTION double off_diagonal_along(const View& p, int i, int j, int k, int d) const {
-    double s = 0.0;
+  KOKKOS_INLINE_FUNCTION Scalar off_diagonal_along(const View& p, int i, int j, int k, int d) const {
+    const Scalar zero(0);
+    Scalar s = zero;
     if (d == 0) {
-      const double a = lo[0](i), b = hi[0](i);
-      if (a != 0.0) s += a * p(i - 1, j, k);
-      if (b != 0.0) s += b * p(i + 1, j, k);
+      const Scalar a = lo[0](i), b = hi[0](i);
+      if (a != zero) s += a * p(i - 1, j, k);
+      if (b != zero) s += b * p(i + 1, j, k);
     } else if (d == 1) {
-      const double a = lo[1](j), b = hi[1](j);
-      if (a != 0.0) s += a * p(i, j - 1, k);
-      if (b != 0.0) s += b * p(i, j + 1, k);
+      const Scalar a = lo[1](j), b = hi[1](j);
+      if (a != zero) s += a * p(i, j - 1, k);
+      if (b != zero) s += b * p(i, j + 1, k);
     } else {
-      const double a = lo[2](k), b = hi[2](k);
-      if (a != 0.0) s += a * p(i, j, k - 1);
-      if (b != 0.0) s += b * p(i, j, k + 1);
+      const Scalar a = lo[2](k), b = hi[2](k);
+      if (a != zero) s += a * p(i, j, k - 1);
+      if (b != zero) s += b * p(i, j, k + 1);
     }
     return s;
   }
-  KOKKOS_INLINE_FUNCTION double diagonal(int i, int j, int k) const {
+  KOKKOS_INLINE_FUNCTION Scalar diagonal(int i, int j, int k) const {
     return centre[0](i) + centre[1](j) + centre[2](k);
   }
   template <class View>
-  KOKKOS_INLINE_FUNCTION double apply_at(const View& p, int i, int j, int k) const {
+  KOKKOS_INLINE_FUNCTION Scalar apply_at(const View& p, int i, int j, int k) const {
     return off_diagonal(p, i, j, k) - diagonal(i, j, k) * p(i, j, k);
   }
-  KOKKOS_INLINE_FUNCTION double volume(int i, int j, int k) const { return width[0](i) * width[1](j) * width[2](k); }
+  KOKKOS_INLINE_FUNCTION Scalar volume(int i, int j, int k) const { return width[0](i) * width[1](j) * width[2](k); }
 };
 
 } // namespace detail
@@ -131,11 +136,15 @@ struct Stencil {
 /// execution space instance, allocate nothing and do not fence. The reductions (`dot`,
 /// `norm`, `mean`) return a host scalar and so block until their kernel is done.
 /// \tparam MemorySpace where the grid's metrics and the fields live
-template <class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space>
+/// \tparam Scalar      the value type of the fields and of the stencil coefficients; the
+///                     reductions accumulate in double whatever it is
+template <class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space, class Scalar = double>
 class PoissonOperator {
 public:
   using memory_space = MemorySpace;
-  using field_type = grid::Field<double, MemorySpace>;
+  using scalar_type = Scalar;
+  using stencil_type = detail::Stencil<MemorySpace, Scalar>;
+  using field_type = grid::Field<Scalar, MemorySpace>;
   using grid_type = grid::RectilinearGrid<MemorySpace>;
 
   /// \param grid the grid (its metrics are copied into coefficient Views)
@@ -154,7 +163,7 @@ public:
     }
   }
 
-  const detail::Stencil<MemorySpace>& stencil() const { return st_; }
+  const stencil_type& stencil() const { return st_; }
   const PoissonBoundary& boundary() const { return boundary_; }
   int cells(int d) const { return st_.n[d]; }
   int ghosts() const { return st_.g; }
@@ -198,7 +207,7 @@ public:
     return crosswind::detail::sum_cells(
         "crosswind::poisson::PoissonOperator::dot", exec, interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
-          acc += st.volume(i, j, k) * a(i, j, k) * b(i, j, k);
+          acc += static_cast<double>(st.volume(i, j, k) * a(i, j, k) * b(i, j, k));
         });
   }
   /// Volume-weighted 2-norm sqrt(<a, a>) (blocks).
@@ -213,13 +222,15 @@ public:
     const auto st = st_;
     const double s = crosswind::detail::sum_cells(
         "crosswind::poisson::PoissonOperator::mean", exec, interior_box(),
-        KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) { acc += st.volume(i, j, k) * a(i, j, k); });
+        KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
+          acc += static_cast<double>(st.volume(i, j, k) * a(i, j, k));
+        });
     return s / volume_;
   }
   /// a -= its volume-weighted mean (blocks for the mean).
   template <class Exec>
   void remove_mean(const Exec& exec, const field_type& a) const {
-    const double m = mean(exec, a);
+    const Scalar m = static_cast<Scalar>(mean(exec, a));
     crosswind::detail::for_each_cell(
         "crosswind::poisson::PoissonOperator::remove_mean", exec, interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k) { a(i, j, k) -= m; });
@@ -248,15 +259,15 @@ private:
     auto xc = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grid.centres(d));
     auto dx = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grid.widths(d));
     const std::string axis = name;
-    using coef_view = typename detail::Stencil<MemorySpace>::coef_view;
+    using coef_view = typename stencil_type::coef_view;
     coef_view lo("crosswind::poisson::coef_lo_" + axis, n + 2 * g), hi("crosswind::poisson::coef_hi_" + axis, n + 2 * g),
         ce("crosswind::poisson::coef_centre_" + axis, n + 2 * g), w("crosswind::poisson::width_" + axis, n + 2 * g);
     auto hlo = Kokkos::create_mirror_view(lo), hhi = Kokkos::create_mirror_view(hi), hce = Kokkos::create_mirror_view(ce),
          hw = Kokkos::create_mirror_view(w);
     double length = 0.0;
     for (int s = 0; s < n + 2 * g; ++s) {
-      hlo(s) = hhi(s) = hce(s) = 0.0;
-      hw(s) = dx(s);
+      hlo(s) = hhi(s) = hce(s) = Scalar(0);
+      hw(s) = static_cast<Scalar>(dx(s));
     }
     for (int i = 0; i < n; ++i) {
       const int s = i + g;
@@ -273,9 +284,9 @@ private:
       }
       if (n == 1 && boundary_.lo[d] == BoundaryKind::periodic) a_lo = a_hi = 0.0;  // coupled to itself: cancels
       c += a_lo + a_hi;
-      hlo(s) = a_lo;
-      hhi(s) = a_hi;
-      hce(s) = c;
+      hlo(s) = static_cast<Scalar>(a_lo);
+      hhi(s) = static_cast<Scalar>(a_hi);
+      hce(s) = static_cast<Scalar>(c);
     }
     Kokkos::deep_copy(lo, hlo);
     Kokkos::deep_copy(hi, hhi);
@@ -288,7 +299,7 @@ private:
     volume_ = (d == 0 ? 1.0 : volume_) * length;
   }
 
-  detail::Stencil<MemorySpace> st_;
+  stencil_type st_;
   grid::LocalHalo<MemorySpace> halo_;
   PoissonBoundary boundary_;
   double volume_ = 1.0;

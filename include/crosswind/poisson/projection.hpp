@@ -25,10 +25,14 @@ namespace crosswind::poisson {
 
 /// \brief Divergence and gradient correction on one grid. Launches kernels on the given
 /// execution space; allocates nothing after construction; does not fence.
-template <class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space>
+/// \tparam Scalar the value type of the fields; the grid metrics stay double (small 1-D
+///         Views, read once per point) and are rounded to Scalar where they are used, so a
+///         float projection computes in float.
+template <class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space, class Scalar = double>
 class Projection {
 public:
-  using field_type = grid::Field<double, MemorySpace>;
+  using scalar_type = Scalar;
+  using field_type = grid::Field<Scalar, MemorySpace>;
   using grid_type = grid::RectilinearGrid<MemorySpace>;
 
   Projection(const grid_type& grid, const PoissonBoundary& boundary) : op_(grid, boundary), g_(grid.ghosts()) {
@@ -47,8 +51,9 @@ public:
     crosswind::detail::for_each_cell(
         "crosswind::poisson::Projection::divergence", exec, op_.interior_box(),
         KOKKOS_LAMBDA(const int i, const int j, const int k) {
-          div(i, j, k) = (u(i + 1, j, k) - u(i, j, k)) / dx(i) + (v(i, j + 1, k) - v(i, j, k)) / dy(j) +
-                         (w(i, j, k + 1) - w(i, j, k)) / dz(k);
+          div(i, j, k) = (u(i + 1, j, k) - u(i, j, k)) / static_cast<Scalar>(dx(i)) +
+                         (v(i, j + 1, k) - v(i, j, k)) / static_cast<Scalar>(dy(j)) +
+                         (w(i, j, k + 1) - w(i, j, k)) / static_cast<Scalar>(dz(k));
         });
   }
 
@@ -63,12 +68,13 @@ public:
     correct_axis<2>(exec, phi, scale, w);
   }
 
-  const PoissonOperator<MemorySpace>& op() const { return op_; }
+  const PoissonOperator<MemorySpace, Scalar>& op() const { return op_; }
 
   // The members below launch kernels; they are public only because CUDA's extended lambdas
   // may not sit in private member functions. Not part of the interface.
   template <int D, class Exec>
-  void correct_axis(const Exec& exec, const field_type& phi, double scale, const field_type& f) const {
+  void correct_axis(const Exec& exec, const field_type& phi, double scale_in, const field_type& f) const {
+    const Scalar scale = static_cast<Scalar>(scale_in);
     const int g = g_, n = n_[D];
     int hi[3] = {g + n_[0], g + n_[1], g + n_[2]};
     hi[D] += 1;  // faces 0..n
@@ -88,7 +94,7 @@ public:
         "crosswind::poisson::Projection::correct", exec, box, KOKKOS_LAMBDA(const int i, const int j, const int k) {
           const int s = D == 0 ? i : (D == 1 ? j : k);  // face s - g, between cells s - 1 and s
           const int im = D == 0 ? i - 1 : i, jm = D == 1 ? j - 1 : j, km = D == 2 ? k - 1 : k;
-          f(i, j, k) -= scale * ((phi(i, j, k) - phi(im, jm, km)) / (xc(s) - xc(s - 1)));
+          f(i, j, k) -= scale * ((phi(i, j, k) - phi(im, jm, km)) / static_cast<Scalar>(xc(s) - xc(s - 1)));
         });
     if (periodic_axis) return;
     for (int side = 0; side < 2; ++side) {
@@ -102,14 +108,15 @@ public:
           KOKKOS_LAMBDA(const int i, const int j, const int k) {
             const int s = D == 0 ? i : (D == 1 ? j : k);
             const int im = D == 0 ? i - 1 : i, jm = D == 1 ? j - 1 : j, km = D == 2 ? k - 1 : k;
-            const double grad = s == g ? phi(i, j, k) / (0.5 * dx(s)) : -phi(im, jm, km) / (0.5 * dx(s - 1));
+            const Scalar grad = s == g ? phi(i, j, k) / static_cast<Scalar>(0.5 * dx(s))
+                                       : -phi(im, jm, km) / static_cast<Scalar>(0.5 * dx(s - 1));
             f(i, j, k) -= scale * grad;
           });
     }
   }
 
 private:
-  PoissonOperator<MemorySpace> op_;
+  PoissonOperator<MemorySpace, Scalar> op_;
   int g_;
   int n_[3]{};
   typename grid_type::metric_view centres_[3], widths_[3];

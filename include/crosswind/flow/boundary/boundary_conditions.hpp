@@ -48,13 +48,18 @@ namespace crosswind::flow {
 
 /// \brief Boundary conditions of u, v, w (and zero-gradient ghosts of Cell fields) on one box.
 /// \tparam Inflow the velocity of the Dirichlet faces (inflow_contract.hpp)
-template <class Inflow = UniformInflow, class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space>
+/// \tparam Scalar the value type of the fields; ghost values are computed in Scalar (the
+///         inflow's and the wall's velocities, double, are rounded to it), the face fluxes
+///         are accumulated in double
+template <class Inflow = UniformInflow, class MemorySpace = Kokkos::DefaultExecutionSpace::memory_space,
+          class Scalar = double>
 class BoundaryConditions {
   static_assert(check_valid_inflow<Inflow>());
 
 public:
   using memory_space = MemorySpace;
-  using field_type = grid::Field<double, MemorySpace>;
+  using scalar_type = Scalar;
+  using field_type = grid::Field<Scalar, MemorySpace>;
   using grid_type = grid::RectilinearGrid<MemorySpace>;
 
   BoundaryConditions(const grid_type& grid, const BoxBoundary& boundary, const Inflow& inflow = {})
@@ -162,7 +167,7 @@ public:
         "crosswind::flow::BoundaryConditions::face_flux", face_points(exec, d, b),
         KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
           const double area = (d == 0 ? 1.0 : w0(i)) * (d == 1 ? 1.0 : w1(j)) * (d == 2 ? 1.0 : w2(k));
-          acc += sign * area * q(i, j, k);
+          acc += sign * area * static_cast<double>(q(i, j, k));
         },
         Kokkos::Sum<double>(s));
     return s;
@@ -189,7 +194,8 @@ public:
     const bool normal = C == d;
     const bool reflect = C >= 0 && (kind == FaceKind::no_slip || kind == FaceKind::dirichlet);
     const bool from_inflow = kind == FaceKind::dirichlet;
-    const double wall = C >= 0 ? boundary_.faces[static_cast<std::size_t>(f)].wall_velocity[C < 0 ? 0 : C] : 0.0;
+    const Scalar wall =
+        static_cast<Scalar>(C >= 0 ? boundary_.faces[static_cast<std::size_t>(f)].wall_velocity[C < 0 ? 0 : C] : 0.0);
     const Inflow inflow = inflow_;
     const auto x0 = coordinates<C>(0), x1 = coordinates<C>(1), x2 = coordinates<C>(2);
     const double plane = plane_[f];
@@ -207,23 +213,23 @@ public:
             M[d] = side ? b - m : b + m;
             int B[3] = {a, bb, c};
             B[d] = b;
-            q(I[0], I[1], I[2]) = 2.0 * q(B[0], B[1], B[2]) - q(M[0], M[1], M[2]);
+            q(I[0], I[1], I[2]) = Scalar(2) * q(B[0], B[1], B[2]) - q(M[0], M[1], M[2]);
             return;
           }
           I[d] = side ? g + n - 1 + m : g - m;
           M[d] = side ? g + n - m : g + m - 1;
-          const double mirror = q(M[0], M[1], M[2]);
+          const Scalar mirror = q(M[0], M[1], M[2]);
           if (!reflect) {
             q(I[0], I[1], I[2]) = mirror;
             return;
           }
-          double qb = wall;
+          Scalar qb = wall;
           if (from_inflow) {
             double X[3] = {x0(I[0]), x1(I[1]), x2(I[2])};
             X[d] = plane;
-            qb = inflow.velocity(f, C, t, X[0], X[1], X[2]);
+            qb = static_cast<Scalar>(inflow.velocity(f, C, t, X[0], X[1], X[2]));
           }
-          q(I[0], I[1], I[2]) = 2.0 * qb - mirror;
+          q(I[0], I[1], I[2]) = Scalar(2) * qb - mirror;
         });
   }
 
@@ -239,11 +245,11 @@ public:
     Kokkos::parallel_for(
         "crosswind::flow::BoundaryConditions::set_normal", face_points(exec, d, b),
         KOKKOS_LAMBDA(const int i, const int j, const int k) {
-          double value = 0.0;  // free slip; a no-slip wall's normal velocity is 0 (checked)
+          Scalar value = Scalar(0);  // free slip; a no-slip wall's normal velocity is 0 (checked)
           if (from_inflow) {
             double X[3] = {c0(i), c1(j), c2(k)};
             X[d] = plane;
-            value = inflow.velocity(f, d, t, X[0], X[1], X[2]);
+            value = static_cast<Scalar>(inflow.velocity(f, d, t, X[0], X[1], X[2]));
           }
           q(i, j, k) = value;
         });
@@ -254,12 +260,12 @@ public:
     const int d = f / 2, side = f % 2;
     const int b = side ? g_ + n_[d] : g_;
     const int inward = side ? -1 : 1;
-    const double lambda = dt * speed / edge_width_[f];
+    const Scalar lambda = static_cast<Scalar>(dt * speed / edge_width_[f]);
     Kokkos::parallel_for(
         "crosswind::flow::BoundaryConditions::convect_outflow", face_points(exec, d, b),
         KOKKOS_LAMBDA(const int i, const int j, const int k) {
-          const double in = q(d == 0 ? i + inward : i, d == 1 ? j + inward : j, d == 2 ? k + inward : k);
-          q(i, j, k) = (q(i, j, k) + lambda * in) / (1.0 + lambda);
+          const Scalar in = q(d == 0 ? i + inward : i, d == 1 ? j + inward : j, d == 2 ? k + inward : k);
+          q(i, j, k) = (q(i, j, k) + lambda * in) / (Scalar(1) + lambda);
         });
   }
 
@@ -267,7 +273,7 @@ public:
   void shift_normal(const Exec& exec, const field_type& q, int f, double outward) const {
     const int d = f / 2, side = f % 2;
     const int b = side ? g_ + n_[d] : g_;
-    const double delta = side ? outward : -outward;
+    const Scalar delta = static_cast<Scalar>(side ? outward : -outward);
     Kokkos::parallel_for(
         "crosswind::flow::BoundaryConditions::shift_normal", face_points(exec, d, b),
         KOKKOS_LAMBDA(const int i, const int j, const int k) { q(i, j, k) += delta; });
