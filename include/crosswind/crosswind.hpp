@@ -3,6 +3,7 @@
 /// \brief Everything in crosswind. Including single headers is cheaper; see README.
 
 #include <crosswind/aero.hpp>
+#include <crosswind/body.hpp>
 #include <crosswind/config.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/core/exchange.hpp>
@@ -11,11 +12,13 @@
 #include <crosswind/coupling/run.hpp>
 #include <crosswind/coupling/summary.hpp>
 #include <crosswind/coupling/truck_gust_case.hpp>
-#include <crosswind/flow/convection.hpp>
-#include <crosswind/flow/sgs.hpp>
+#include <crosswind/flow.hpp>
 #include <crosswind/grid.hpp>
 #include <crosswind/io/case_config.hpp>
 #include <crosswind/io/csv.hpp>
+#include <crosswind/io/probes.hpp>
+#include <crosswind/io/pvd_collection.hpp>
+#include <crosswind/io/vtk_rectilinear_writer.hpp>
 #include <crosswind/poisson.hpp>
 #include <crosswind/vehicle.hpp>
 #include <crosswind/wind/crosswind_band.hpp>
