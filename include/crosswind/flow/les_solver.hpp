@@ -264,8 +264,9 @@ public:
   }
 
   /// \brief Kinetic energy ½ Σ u_c² V_c over the staggered control volumes [m⁵/s²]
-  /// (V_c: centre distance along c times the cell widths across; face n of an axis, the
-  /// image of face 0, is not counted twice). Blocks.
+  /// (V_c: centre distance along c times the cell widths across; on a periodic axis face n,
+  /// the image of face 0, is not counted twice; on a non-periodic one the two boundary faces
+  /// have half a cell). Blocks.
   template <class Exec>
   double kinetic_energy(const Exec& exec) const {
     return 0.5 * (energy_part<0>(exec, fields_.u) + energy_part<1>(exec, fields_.v) + energy_part<2>(exec, fields_.w));
@@ -348,11 +349,17 @@ public:
   template <int C, class Exec>
   double energy_part(const Exec& exec, const field_type& q) const {
     const auto xc = grid_.centres(C), w0 = grid_.widths(0), w1 = grid_.widths(1), w2 = grid_.widths(2);
+    const auto wc = grid_.widths(C);
+    const int g = grid_.ghosts(), n = grid_.cells(C);
+    const bool wall = !grid_.periodic(C);
+    auto box = cg_.op().interior_box();
+    if (wall) box.hi[C] += 1;  // face n too
     return crosswind::detail::sum_cells(
-        "crosswind::flow::LesSolver::kinetic_energy", exec, cg_.op().interior_box(),
+        "crosswind::flow::LesSolver::kinetic_energy", exec, box,
         KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
           const int t = C == 0 ? i : (C == 1 ? j : k);
-          const double len = xc(t) - xc(t - 1);
+          const double len = !wall ? xc(t) - xc(t - 1)
+                                   : (t == g ? 0.5 * wc(g) : (t == g + n ? 0.5 * wc(g + n - 1) : xc(t) - xc(t - 1)));
           const double vol = len * (C == 0 ? 1.0 : w0(i)) * (C == 1 ? 1.0 : w1(j)) * (C == 2 ? 1.0 : w2(k));
           const double qv = static_cast<double>(q(i, j, k));
           acc += vol * qv * qv;
