@@ -82,9 +82,11 @@ struct CycleFactors {
 // the residual far above round-off (without it, ten cycles at 0.05 would take the
 // residual to ~1e-13 of its start, where round-off in L x would spoil the ratios). On a
 // singular problem every correction z is made mean-free, as the PCG does.
-CycleFactors vcycle_factors(const Grid& grid, const PoissonBoundary& b, int cycles = 10) {
+CycleFactors vcycle_factors(const Grid& grid, const PoissonBoundary& b, int cycles = 10, int cycle_index = 1) {
   const poisson::PoissonOperator<> op(grid, b);
-  const poisson::MultigridPreconditioner<> mg(grid, b);
+  poisson::MultigridParams params;
+  params.cycle_index = cycle_index;
+  const poisson::MultigridPreconditioner<> mg(grid, b, params);
   const Kokkos::DefaultExecutionSpace exec;
   const auto rhs = sample(grid, zero), x = sample(grid, noise), r = sample(grid, zero), z = sample(grid, zero);
   CycleFactors out;
@@ -176,6 +178,22 @@ TEST(MultigridConvergence, VCycleFactorTruckGridOutlet) {
 
 TEST(MultigridConvergence, VCycleFactorTruckGridAllNeumann) {
   check_factor("truck 64^3, all Neumann", truck_cube(64), walls(false), 0.3);
+}
+
+// The W-cycle (cycle_index = 2) on the truck grid: two visits of each coarse level square
+// the error of the coarse levels whose cells are long along one axis and short along the
+// two others, which no line direction smooths (multigrid.hpp). Measured 0.032, 0.044,
+// 0.049, 0.050 from 32^3 to 256^3 (V-cycle 0.098, 0.200, 0.244, 0.295); asserted at 32^3
+// and 64^3 with the uniform cube's limit, 0.15 (mesh-independent as the cube's is).
+TEST(MultigridConvergence, WCycleFactorTruckGridIsMeshIndependent) {
+  for (int n : {32, 64}) {
+    const CycleFactors w = vcycle_factors(truck_cube(n), walls(true), 10, 2);
+    const CycleFactors v = vcycle_factors(truck_cube(n), walls(true), 10, 1);
+    std::printf("[multigrid] truck %d^3, outlet: W-cycle %.4f, V-cycle %.4f (cycles 3-10)\n", n, w.mean_3_10, v.mean_3_10);
+    crosswind::test::report("truck " + std::to_string(n) + "^3 W-cycle factor", w.mean_3_10);
+    EXPECT_LE(w.mean_3_10, 0.15);
+    EXPECT_LT(w.mean_3_10, 0.5 * v.mean_3_10);
+  }
 }
 
 TEST(MultigridConvergence, PcgIterationsUniform) {

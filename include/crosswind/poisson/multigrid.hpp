@@ -14,7 +14,9 @@
 ///  2. residual r_l = b_l - L_l z_l, restricted by the volume-weighted average of the
 ///     children: b_{l+1,I} = sum_{f in I} V_f r_{l,f} / V_I (so sum V b is kept, and a
 ///     singular problem stays consistent on every level);
-///  3. recursion to level l + 1; on the coarsest level `coarsest_sweeps` sweeps instead;
+///  3. recursion to level l + 1, `cycle_index` times (1, the default: a V-cycle; 2: a
+///     W-cycle, whose second visit solves for the correction left by the first, from its
+///     residual); on the coarsest level `coarsest_sweeps` sweeps instead;
 ///  4. prolongation z_l += P z_{l+1}, P trilinear in the cell centres (tensor product of
 ///     1-D linear interpolation in the real, stretched coordinates; at a Neumann face the
 ///     coarse value is continued constant, at a Dirichlet face linearly to 0 on the face,
@@ -34,6 +36,24 @@
 /// coarsening a level whose smallest widths differ by 1.7 keeps that anisotropy on every
 /// coarser level (measured on a truck-like grid: 0.37 per V-cycle with 1.5, 0.65 with 2).
 /// Coarse operators are rediscretised on the coarse grid with the same boundary conditions.
+///
+/// Why a W-cycle. On a clustered grid the coarse levels keep cells that are long along one
+/// axis and short along the two others (far from the band along one axis, inside it along
+/// the others; on the truck grid's fully coarsened levels up to 5 times, at the top wall
+/// above the truck). There the error that is smooth along the two short axes and oscillates
+/// along the long one is damped by none of the three line directions (each holds one of the
+/// two strong couplings explicitly), and the next level cannot represent it once the long
+/// axis is halved. Such a level's two-grid factor (exact coarse solve) grows with the number
+/// of cells the region spans: on the truck grid 0.06, 0.20, 0.39, 0.44 for the levels of
+/// 16x8x4, 32x16x8, 64x32x16, 128x64x32 cells, while the finest level's stays 0.04 (its
+/// first coarsening halves only the short z cells). A V-cycle passes those levels' errors on:
+/// 0.10, 0.20, 0.24 per cycle at 32^3, 64^3, 128^3 (geometric mean of cycles 3-10). Two
+/// visits of each coarse level square their error: 0.03, 0.04, 0.05, and 4-5 PCG iterations
+/// instead of 6-7, at about 1.5 times the time of a V-cycle per cycle (the semi-coarsened
+/// levels are large): about 9 % more per solve at 128^3. A uniform cube: 0.05 per V-cycle,
+/// 0.04 per W-cycle. The V-cycle stays the default until the truck case is measured with
+/// both: on small quasi-2-D boxes the W-cycle's extra launches on tiny levels doubled the
+/// time of a 32^2 cavity run on this CPU (7.9 s -> 15.3 s).
 
 #include <algorithm>
 #include <array>
@@ -66,6 +86,7 @@ struct MultigridParams {
   int coarsest_sweeps = 0;            ///< sweeps on the coarsest level; 0: 2 n_max^2 within [20, 2000]
   int max_levels = 30;                ///< levels, the given grid included (>= 1)
   double semicoarsening_ratio = 1.5;  ///< halve an axis whose smallest cell <= this x the smallest (>= 1)
+  int cycle_index = 1;                ///< coarse-level cycles per visit of a level (1: V-cycle, 2: W-cycle; >= 1)
 };
 
 /// \brief The V-cycle of the module comment as a linear operator z = V r.
@@ -91,10 +112,11 @@ public:
     CROSSWIND_REQUIRE(params.pre_sweeps >= 0 && params.post_sweeps >= 0 && params.coarsest_sweeps >= 0,
                       "multigrid: sweep counts must be >= 0 (pre {}, post {}, coarsest {})", params.pre_sweeps,
                       params.post_sweeps, params.coarsest_sweeps);
+    CROSSWIND_REQUIRE(params.cycle_index >= 1, "multigrid: cycle_index must be >= 1, got {}", params.cycle_index);
     CROSSWIND_REQUIRE(params.max_levels >= 1, "multigrid: max_levels must be >= 1, got {}", params.max_levels);
     CROSSWIND_REQUIRE(params.semicoarsening_ratio >= 1.0, "multigrid: semicoarsening_ratio must be >= 1, got {}",
                       params.semicoarsening_ratio);
-    levels_.push_back(std::make_unique<Level>(grid, boundary, 0));
+    levels_.push_back(std::make_unique<Level>(grid, boundary, 0, false));
     while (static_cast<int>(levels_.size()) < params.max_levels) {
       Level& fine = *levels_.back();
       std::array<bool, 3> halve{};
@@ -108,7 +130,7 @@ public:
           axes[d] = grid::Axis::from_nodes(std::move(nodes));
         }
       const grid_type coarse(axes, 1, {grid.periodic(0), grid.periodic(1), grid.periodic(2)});
-      levels_.push_back(std::make_unique<Level>(coarse, boundary, static_cast<int>(levels_.size())));
+      levels_.push_back(std::make_unique<Level>(coarse, boundary, static_cast<int>(levels_.size()), params.cycle_index > 1));
       build_transfer(fine, *levels_.back(), halve, boundary);
     }
     if (levels_.size() == 1) levels_[0]->b = grid::make_field<grid::Cell, Scalar>(grid, "poisson::mg_b_0");
@@ -170,13 +192,14 @@ private:
     operator_type op;
     field_type x, b, r;  // x, b not allocated on level 0 (the caller's z, r stand in)
     field_type t;        // line-solve work (with r, free while smoothing)
+    field_type e, s;     // a coarse level's repeated visits: the correction and its right-hand side
     // Transfer to the next coarser level, along each axis (sized by this level's cells):
     // prolongation reads coarse cells own[s], nb[s] with weights w_own[s], w_nb[s].
     index_view own[3], nb[3];
     weight_view w_own[3], w_nb[3];
     bool halved[3]{};
 
-    Level(const grid_type& g, const PoissonBoundary& boundary, int index)
+    Level(const grid_type& g, const PoissonBoundary& boundary, int index, bool repeat)
         : grid(g),
           op(g, boundary),
           // Level 0 solves for the caller's z with the caller's r: it needs no x, b of its own
@@ -184,7 +207,10 @@ private:
           x(index == 0 ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_x_" + std::to_string(index))),
           b(index == 0 ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_b_" + std::to_string(index))),
           r(grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_r_" + std::to_string(index))),
-          t(grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_t_" + std::to_string(index))) {}
+          t(grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_t_" + std::to_string(index))),
+          // Only a coarse level is visited repeatedly (allocated while cycle_index > 1).
+          e(index == 0 || !repeat ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_e_" + std::to_string(index))),
+          s(index == 0 || !repeat ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_s_" + std::to_string(index))) {}
   };
 
   bool choose_axes(const grid_type& g, std::array<bool, 3>& halve) const {
@@ -558,6 +584,17 @@ public:
     lv.op.residual(exec, b, x, lv.r);
     restrict_residual(exec, lv, cv);
     cycle(exec, l + 1, cv.b, cv.x);
+    // W-cycle: the coarse level again on its own residual (not above the coarsest, which its
+    // sweeps solve already).
+    if (l + 2 < levels())
+      for (int visit = 1; visit < params_.cycle_index; ++visit) {
+        cv.op.residual(exec, cv.b, cv.x, cv.s);
+        cycle(exec, l + 1, cv.s, cv.e);
+        const auto xc = cv.x, ec = cv.e;
+        crosswind::detail::for_each_cell(
+            "crosswind::poisson::Multigrid::add_correction", exec, cv.op.interior_box(),
+            KOKKOS_LAMBDA(const int i, const int j, const int k) { xc(i, j, k) += ec(i, j, k); });
+      }
     prolong_add(exec, lv, cv, x);
     smooth(exec, l, b, x, params_.post_sweeps, true);
   }
