@@ -1,6 +1,7 @@
 #pragma once
 // Helpers of the Poisson tests: host-side filling and comparison of cell fields, grids.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -64,6 +65,24 @@ inline double max_abs(const Grid& grid, const Field& a) {
 /// Seconds of wall time since `start`.
 inline double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// A deterministic pseudo-random value in [-0.5, 0.5) at (x, y, z) (a hash, not a field).
+inline double noise(double x, double y, double z) {
+  const double s = std::sin(12.9898 * x + 78.233 * y + 37.719 * z) * 43758.5453;
+  return s - std::floor(s) - 0.5;
+}
+
+/// Largest cell aspect ratio (longest over shortest width) of the grid.
+inline double max_aspect_ratio(const Grid& grid) {
+  double worst = 1.0;
+  for (int k = 0; k < grid.cells(2); ++k)
+    for (int j = 0; j < grid.cells(1); ++j)
+      for (int i = 0; i < grid.cells(0); ++i) {
+        const double h[3] = {grid.axis(0).width(i), grid.axis(1).width(j), grid.axis(2).width(k)};
+        worst = std::max(worst, std::max({h[0], h[1], h[2]}) / std::min({h[0], h[1], h[2]}));
+      }
+  return worst;
 }
 
 } // namespace crosswind::test::poisson

@@ -29,10 +29,6 @@ using poisson::PoissonBoundary;
 
 namespace {
 
-double noise(double x, double y, double z) {
-  const double s = std::sin(12.9898 * x + 78.233 * y + 37.719 * z) * 43758.5453;
-  return s - std::floor(s) - 0.5;
-}
 const Fn zero = [](double, double, double) { return 0.0; };
 
 // The unit cube with n^3 equal cells, no periodic axis.
@@ -57,17 +53,6 @@ PoissonBoundary walls(bool outlet) {
   PoissonBoundary b;
   if (outlet) b.hi[0] = BoundaryKind::dirichlet;
   return b;
-}
-
-double max_aspect_ratio(const Grid& grid) {
-  double worst = 1.0;
-  for (int k = 0; k < grid.cells(2); ++k)
-    for (int j = 0; j < grid.cells(1); ++j)
-      for (int i = 0; i < grid.cells(0); ++i) {
-        const double h[3] = {grid.axis(0).width(i), grid.axis(1).width(j), grid.axis(2).width(k)};
-        worst = std::max(worst, std::max({h[0], h[1], h[2]}) / std::min({h[0], h[1], h[2]}));
-      }
-  return worst;
 }
 
 struct CycleFactors {

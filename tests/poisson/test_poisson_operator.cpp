@@ -18,11 +18,6 @@ using poisson::PoissonBoundary;
 
 namespace {
 
-double noise(double x, double y, double z) {
-  const double s = std::sin(12.9898 * x + 78.233 * y + 37.719 * z) * 43758.5453;
-  return s - std::floor(s) - 0.5;
-}
-
 Grid stretched_grid(bool px, bool py, bool pz) {
   return Grid({grid::Axis::clustered(0, 2, 12, 0.8, 1.2, 4, 0.2), grid::Axis::clustered(0, 1, 10, 0.3, 0.5, 3, 0.1),
                grid::Axis::uniform(0, 0.5, 8)},

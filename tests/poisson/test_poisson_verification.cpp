@@ -21,11 +21,6 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-double noise(double x, double y, double z) {
-  const double s = std::sin(12.9898 * x + 78.233 * y + 37.719 * z) * 43758.5453;
-  return s - std::floor(s) - 0.5;
-}
-
 grid::Axis unit_axis(int n, bool stretched) {
   return stretched ? grid::Axis::clustered(0, 1, n, 0.4, 0.6, 3, 0.1) : grid::Axis::uniform(0, 1, n);
 }
@@ -118,17 +113,6 @@ PoissonBoundary truck_boundary() {
   PoissonBoundary b;  // Neumann: inflow, side and top walls, ground; Dirichlet: the outlet
   b.hi[0] = BoundaryKind::dirichlet;
   return b;
-}
-
-double max_aspect_ratio(const Grid& grid) {
-  double worst = 1.0;
-  for (int k = 0; k < grid.cells(2); ++k)
-    for (int j = 0; j < grid.cells(1); ++j)
-      for (int i = 0; i < grid.cells(0); ++i) {
-        const double h[3] = {grid.axis(0).width(i), grid.axis(1).width(j), grid.axis(2).width(k)};
-        worst = std::max(worst, std::max({h[0], h[1], h[2]}) / std::min({h[0], h[1], h[2]}));
-      }
-  return worst;
 }
 
 } // namespace
