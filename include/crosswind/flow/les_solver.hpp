@@ -14,6 +14,7 @@
 ///      is not a non-periodic boundary face:
 ///        u* = u^n + dt [ (1 + dt/(2 dt_old)) R^n − dt/(2 dt_old) R^{n−1} − G p^n ];
 ///      the first step (and the first after set_velocity) is forward Euler: u* = u^n + dt (R^n − G p^n);
+///      then the optional forcing (an immersed body) overwrites u* where it acts;
 ///   5. the normal velocity of the wall and Dirichlet faces at t^{n+1}, then the global
 ///      mass-flux correction, so the boundary fluxes balance;
 ///   6. SMAC increment: L φ = D u* / dt, Neumann on every non-periodic face (the normal
@@ -63,6 +64,12 @@ struct StepStatus {
   double max_divergence = 0.0;            ///< max |D u^{n+1}| over the cells after the correction [1/s]
   double max_divergence_predictor = 0.0;  ///< max |D u*| before it [1/s]
   double boundary_imbalance = 0.0;        ///< net outward boundary flux removed by the mass-flux correction [m³/s]
+};
+
+/// The forcing of a step without one (LesSolver::step's default).
+struct NoForcing {
+  template <class Exec, class Field>
+  void operator()(const Exec&, const Field&, const Field&, const Field&, const Field&, double, double) const {}
 };
 
 /// Physical and numerical parameters of the LES solver.
@@ -201,6 +208,17 @@ public:
   /// \brief Advances by dt [s]; returns the Poisson status and the divergences.
   template <class Exec>
   StepStatus step(const Exec& exec, double dt) {
+    NoForcing none;
+    return step(exec, dt, none);
+  }
+
+  /// \brief Advances by dt [s] with a forcing applied to the predicted velocity: after the
+  /// predictor (step 4), `forcing(exec, u, v, w, p, t + dt, dt)` may overwrite u*, v*, w* at
+  /// interior faces (an immersed body's direct forcing, ibm/direct_forcing.hpp); p is p^n,
+  /// whose gradient the predictor used. The projection follows, so the forced field is made
+  /// divergence-free like any other.
+  template <class Exec, class Forcing>
+  StepStatus step(const Exec& exec, double dt, Forcing& forcing) {
     CROSSWIND_REQUIRE(dt > 0.0 && std::isfinite(dt), "les: time step must be positive, got {}", dt);
     auto& f = fields_;
     // 1. ghosts, eddy viscosity
@@ -226,6 +244,7 @@ public:
     predictor<0>(exec, f.u, dt, a, b);
     predictor<1>(exec, f.v, dt, a, b);
     predictor<2>(exec, f.w, dt, a, b);
+    forcing(exec, f.u, f.v, f.w, f.p, time_ + dt, dt);
     // 5. boundary normal velocity at t^{n+1}, fluxes balanced
     StepStatus status;
     bc_.set_normal_velocity(exec, f.u, f.v, f.w, time_ + dt);
