@@ -1,4 +1,5 @@
-// bench_body: the distance-field build of the signed-distance bodies.
+// bench_body: the distance-field build of the signed-distance bodies, and the immersed
+// boundary's kernels: the direct forcing with its load reduction, and the surface loads.
 //   build/bin/bench_body [--benchmark_filter=REGEX]
 // Each benchmark times its work between fences (manual time). The distance fields report
 // cells/s (items = cells, ghosts included) and bytes/s from the 8 B written per cell; a
@@ -27,7 +28,11 @@
 #include <crosswind/body/stl_reader.hpp>
 #include <crosswind/body/truck.hpp>
 #include <crosswind/grid/axis.hpp>
+#include <crosswind/body/sphere.hpp>
+#include <crosswind/body/surface_mesher.hpp>
 #include <crosswind/grid/staggered_fields.hpp>
+#include <crosswind/ibm/direct_forcing.hpp>
+#include <crosswind/ibm/surface_loads.hpp>
 
 namespace cw = crosswind;
 using Exec = Kokkos::DefaultExecutionSpace;
@@ -143,8 +148,80 @@ void BM_StlDistanceField(benchmark::State& state) {
   time_field(state, box_grid({-1.5, -1.5, -1.5}, {1.5, 1.5, 1.5}, n), surface.distance_function(band));
 }
 
+// The direct forcing of the truck (wheels on, yawed 10°) on an n³ grid: the three
+// components' targets with their 7-sum load reduction, and the copy back. range(1) = 1
+// moves the body every call, so the distances of the whole forcing box are evaluated anew
+// (a yawing truck); 0 keeps them (a fixed body). Bytes: per point of the box and
+// component, φ read, u read, target written, target read, u written (5 × 8 B; the ±1
+// neighbour reads hit the cache), plus the 4 distance arrays written when moving.
+void BM_TruckForcing(benchmark::State& state) {
+  cw::body::TruckGeometry g;
+  g.wheels = true;
+  cw::ibm::RigidMotion motion;
+  motion.placement.translation = {6.0, 0.0, 0.5};
+  motion.placement.yaw = 10.0 * M_PI / 180.0;
+  motion.velocity = {0.0, 0.5, 0.0};
+  motion.angular_velocity = {0.0, 0.0, 0.05};
+  const auto n = static_cast<int>(state.range(0));
+  const bool moving = state.range(1) != 0;
+  const auto grid = box_grid({-8.0, -4.0, 0.0}, {8.0, 4.0, 6.0}, n);
+  cw::grid::StaggeredFields<double, Mem> f(grid);
+  Kokkos::deep_copy(f.u, 1.0);
+  cw::ibm::DirectForcing<cw::body::Truck> forcing(grid, cw::body::Truck(g), motion);
+  const Exec exec;
+  forcing(exec, f.u, f.v, f.w, f.p, 0.0, 1e-3);  // distances, first loads
+  const auto& r = forcing.region();
+  const double points = 3.0 * (r.hi[0] - r.lo[0]) * (r.hi[1] - r.lo[1]) * (r.hi[2] - r.lo[2]);
+  for (auto _ : state) {
+    if (moving) forcing.set_motion(motion);
+    Kokkos::fence();
+    const auto t0 = std::chrono::steady_clock::now();
+    forcing(exec, f.u, f.v, f.w, f.p, 0.0, 1e-3);
+    exec.fence();
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  const double it = static_cast<double>(state.iterations());
+  state.SetItemsProcessed(static_cast<int64_t>(it * points));
+  state.SetBytesProcessed(static_cast<int64_t>(it * points * (moving ? 6.33 : 5.0) * 8.0));
+  state.counters["box_points"] = points;
+  state.counters["forced_points"] = static_cast<double>(forcing.loads().forced_points);
+  state.counters["points/s"] = benchmark::Counter(it * points, benchmark::Counter::kIsRate);
+  state.SetLabel(moving ? "moving (distances anew)" : "fixed");
+}
+
+// The surface loads of a unit-diameter sphere meshed at spacing s (range(0) = 1/s) on a 64³
+// grid: per triangle 7 geometry values read, 2 points × 4 variables × 8 corners gathered,
+// p_s written (576 B), and the 6-sum reduction.
+void BM_SurfaceLoads(benchmark::State& state) {
+  const cw::body::Sphere sphere({0, 0, 0}, 0.5);
+  cw::body::SurfaceMeshParams mesh;
+  mesh.spacing = 1.0 / static_cast<double>(state.range(0));
+  mesh.lo = {-0.6123, -0.6123, -0.6123};
+  mesh.hi = {0.6123, 0.6123, 0.6123};
+  const auto surface = cw::body::make_surface(sphere, mesh, "sphere");
+  const auto grid = box_grid({-2.0, -2.0, -2.0}, {2.0, 2.0, 2.0}, 64);
+  cw::grid::StaggeredFields<double, Mem> f(grid);
+  Kokkos::deep_copy(f.u, 1.0);
+  cw::ibm::SurfaceLoads<Mem> loads(grid, surface);
+  const cw::ibm::RigidMotion motion{};
+  const Exec exec;
+  for (auto _ : state) {
+    Kokkos::fence();
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(loads.evaluate(exec, f, motion, 0.01));
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  const double it = static_cast<double>(state.iterations()), tris = surface.triangle_count();
+  state.SetItemsProcessed(static_cast<int64_t>(it * tris));
+  state.SetBytesProcessed(static_cast<int64_t>(it * tris * 576.0));
+  state.counters["triangles"] = tris;
+  state.counters["triangles/s"] = benchmark::Counter(it * tris, benchmark::Counter::kIsRate);
+}
+
 } // namespace
 
+BENCHMARK(BM_TruckForcing)->Args({64, 0})->Args({128, 0})->Args({128, 1})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SurfaceLoads)->Arg(16)->Arg(64)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TruckDistanceField)->Arg(64)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StlSurfaceBuild)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StlDistanceField)

@@ -12,6 +12,7 @@
 #include <crosswind/body/sphere.hpp>
 #include <crosswind/body/stl_reader.hpp>
 #include <crosswind/body/surface_distance.hpp>
+#include <crosswind/body/surface_mesher.hpp>
 #include <crosswind/body/triangle_surface.hpp>
 #include <crosswind/body/truck.hpp>
 #include <crosswind/body/vtp_writer.hpp>

@@ -14,6 +14,7 @@
 #include <crosswind/coupling/truck_gust_case.hpp>
 #include <crosswind/flow.hpp>
 #include <crosswind/grid.hpp>
+#include <crosswind/ibm.hpp>
 #include <crosswind/io/case_config.hpp>
 #include <crosswind/io/csv.hpp>
 #include <crosswind/io/probes.hpp>

@@ -5,5 +5,6 @@
 #include <crosswind/grid/axis.hpp>
 #include <crosswind/grid/halo_exchange.hpp>
 #include <crosswind/grid/location.hpp>
+#include <crosswind/grid/point_interpolation.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
 #include <crosswind/grid/staggered_fields.hpp>

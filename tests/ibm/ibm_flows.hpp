@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -20,6 +21,7 @@
 #include <crosswind/flow/convection/central2.hpp>
 #include <crosswind/flow/les_solver.hpp>
 #include <crosswind/ibm/direct_forcing.hpp>
+#include <crosswind/ibm/surface_loads.hpp>
 #include <report.hpp>
 
 namespace crosswind::test::ibm_flows {
@@ -60,16 +62,19 @@ struct StreamSetup {
   bool two_d = true;               // periodic z with 2 cells (a cylinder along z)
   double x_lo = -15, x_hi = 30, half_width = 20;  // domain [m] (D = 1)
   double far_ratio = 20.0;         // far-field cell size / h
+  double kick = 0.0;               // amplitude of an initial cross-flow blob behind the body
+                                   // (breaks the symmetry, so vortex shedding starts early)
 };
 
 struct LoadSample {
   double t, fx, fy, fz, mx, my, mz;
+  double sfx = 0, sfy = 0, sfz = 0;  // from the surface integration, when a surface is given
 };
 
 // Runs `body` (in its own frame at the origin) in the stream; returns the loads per step.
 template <class Body>
 std::vector<LoadSample> run_stream(const Body& body, const StreamSetup& s, double band_half_x, double band_half_y,
-                                   double wake = 2.0) {
+                                   double wake = 2.0, const body::TriangleSurface<>* surface = nullptr) {
   const double h = 1.0 / s.cells_per_diameter;
   const auto ax = clustered_axis(s.x_lo, s.x_hi, -band_half_x, band_half_x + wake, h, s.far_ratio, 1.0);
   const auto ay = clustered_axis(-s.half_width, s.half_width, -band_half_y, band_half_y, h, s.far_ratio, 1.0);
@@ -83,13 +88,17 @@ std::vector<LoadSample> run_stream(const Body& body, const StreamSetup& s, doubl
   params.nu = 1.0 / s.reynolds;
   params.poisson.relative_tolerance = 1e-6;
   Solver solver(grid, box, params, {}, {}, flow::UniformInflow::everywhere({1.0, 0.0, 0.0}));
-  solver.set_velocity([](double, double, double) { return 1.0; }, [](double, double, double) { return 0.0; },
+  const double kick = s.kick;
+  solver.set_velocity([](double, double, double) { return 1.0; },
+                      [kick](double x, double y, double) { return kick * std::exp(-(x - 1.5) * (x - 1.5) - y * y); },
                       [](double, double, double) { return 0.0; });
   ibm::ForcingParams fp;
   ibm::DirectForcing<Body> forcing(grid, body, ibm::RigidMotion{}, fp);
   std::printf("[ibm] grid %d x %d x %d = %ld cells, h = %.4f at the body\n", grid.cells(0), grid.cells(1),
               grid.cells(2), static_cast<long>(grid.cells(0)) * grid.cells(1) * grid.cells(2), h);
   std::vector<LoadSample> out;
+  std::unique_ptr<ibm::SurfaceLoads<>> surface_loads;
+  if (surface) surface_loads = std::make_unique<ibm::SurfaceLoads<>>(grid, *surface);
   const Kokkos::DefaultExecutionSpace exec;
   while (solver.time() < s.t_end) {
     const double dt = solver.max_stable_dt(s.cfl);
@@ -97,10 +106,14 @@ std::vector<LoadSample> run_stream(const Body& body, const StreamSetup& s, doubl
     EXPECT_TRUE(st.poisson.converged) << "t = " << solver.time();
     const auto& l = forcing.loads();
     out.push_back({l.time, l.force.x, l.force.y, l.force.z, l.moment.x, l.moment.y, l.moment.z});
+    if (surface_loads) {
+      const auto sl = surface_loads->evaluate(exec, solver.fields(), forcing.motion(), params.nu);
+      out.back().sfx = sl.force.x, out.back().sfy = sl.force.y, out.back().sfz = sl.force.z;
+    }
     if (!std::isfinite(l.force.x)) break;
     if (solver.steps() % 500 == 0)
-      std::printf("[ibm] step %ld t %.3f dt %.2e fx %.4f fy %.4f poisson %d it\n", solver.steps(), solver.time(), dt,
-                  l.force.x, l.force.y, st.poisson.iterations);
+      std::printf("[ibm] step %ld t %.3f dt %.2e fx %.4f fy %.4f (surface %.4f %.4f) poisson %d it\n", solver.steps(),
+                  solver.time(), dt, l.force.x, l.force.y, out.back().sfx, out.back().sfy, st.poisson.iterations);
   }
   return out;
 }

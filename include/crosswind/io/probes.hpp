@@ -31,6 +31,7 @@
 
 #include <crosswind/core/error.hpp>
 #include <crosswind/grid/location.hpp>
+#include <crosswind/grid/point_interpolation.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
 #include <crosswind/grid/staggered_fields.hpp>
 #include <crosswind/io/csv.hpp>
@@ -54,17 +55,6 @@ struct ProbeValues {
 };
 
 namespace detail {
-/// Trilinear interpolation in the cell (i, j, k)…(i+1, j+1, k+1) of `f` with weights a, b, c
-/// of the upper neighbours.
-template <class View>
-KOKKOS_INLINE_FUNCTION double trilinear(const View& f, int i, int j, int k, double a, double b, double c) {
-  const double lo = (1.0 - b) * ((1.0 - a) * f(i, j, k) + a * f(i + 1, j, k)) +
-                    b * ((1.0 - a) * f(i, j + 1, k) + a * f(i + 1, j + 1, k));
-  const double hi = (1.0 - b) * ((1.0 - a) * f(i, j, k + 1) + a * f(i + 1, j, k + 1)) +
-                    b * ((1.0 - a) * f(i, j + 1, k + 1) + a * f(i + 1, j + 1, k + 1));
-  return (1.0 - c) * lo + c * hi;
-}
-
 inline bool valid_probe_name(const std::string& name) {
   if (name.empty()) return false;
   for (const char ch : name) {
@@ -187,10 +177,10 @@ public:
           const double a = weight(m, 0), b = weight(m, 1), c = weight(m, 2);
           const int var = m % 4;
           double value = 0.0;
-          if (var == 0) value = detail::trilinear(u, i, j, k, a, b, c);
-          else if (var == 1) value = detail::trilinear(v, i, j, k, a, b, c);
-          else if (var == 2) value = detail::trilinear(w, i, j, k, a, b, c);
-          else value = detail::trilinear(p, i, j, k, a, b, c);
+          if (var == 0) value = grid::trilinear(u, i, j, k, a, b, c);
+          else if (var == 1) value = grid::trilinear(v, i, j, k, a, b, c);
+          else if (var == 2) value = grid::trilinear(w, i, j, k, a, b, c);
+          else value = grid::trilinear(p, i, j, k, a, b, c);
           values(m / 4, var) = value;
         });
   }

@@ -1,0 +1,38 @@
+// Sphere at Re = 100 in a uniform stream: drag coefficient against the standard drag
+// correlation, and the momentum-balance force against the surface integration.
+#include "ibm_flows.hpp"
+
+#include <crosswind/body/sphere.hpp>
+#include <crosswind/body/surface_mesher.hpp>
+
+namespace {
+using namespace crosswind::test::ibm_flows;
+
+TEST(IbmSphere, DragAtRe100) {
+  const auto t0 = std::chrono::steady_clock::now();
+  StreamSetup s;
+  s.reynolds = 100;
+  s.cells_per_diameter = 16;
+  s.t_end = 30;
+  s.two_d = false;
+  s.x_lo = -6, s.x_hi = 14, s.half_width = 6, s.far_ratio = 10;
+  const crosswind::body::Sphere sphere({0, 0, 0}, 0.5);
+  crosswind::body::SurfaceMeshParams mesh;
+  mesh.spacing = 0.5 / s.cells_per_diameter;
+  mesh.lo = {-0.6123, -0.6123, -0.6123};
+  mesh.hi = {0.6123, 0.6123, 0.6123};
+  const auto surface = crosswind::body::make_surface(sphere, mesh, "sphere");
+  const auto h = run_stream(sphere, s, 0.55, 0.55, 1.5, &surface);
+  const double area = 0.25 * M_PI;  // frontal area of D = 1
+  for (double t = 5; t <= s.t_end; t += 5)
+    std::printf("t %.0f Cd %.4f (surface %.4f)\n", t, mean(h, t - 1, t, &LoadSample::fx) / (0.5 * area),
+                mean(h, t - 1, t, &LoadSample::sfx) / (0.5 * area));
+  const double cd = mean(h, s.t_end - 5, s.t_end, &LoadSample::fx) / (0.5 * area);
+  const double cd_surface = mean(h, s.t_end - 5, s.t_end, &LoadSample::sfx) / (0.5 * area);
+  std::printf("[ibm] sphere Re 100: Cd %.4f momentum, %.4f surface (%.1f s)\n", cd, cd_surface, seconds_since(t0));
+  crosswind::test::report("ibm_sphere_re100_cd", cd);
+  crosswind::test::report("ibm_sphere_re100_cd_surface", cd_surface);
+  EXPECT_NEAR(cd, 1.09, 0.05 * 1.09);
+  EXPECT_NEAR(cd_surface, cd, 0.05 * cd);
+}
+} // namespace
