@@ -165,8 +165,8 @@ public:
     }
     CROSSWIND_REQUIRE(!border,
                       "ibm: the body reaches the edge of its forcing region (cells [{}, {}) x [{}, {}) x [{}, {}) of "
-                      "the grid) at t = {} s; give a larger region (ForcingParams::region_lo/hi, or the case's "
-                      "body.region)",
+                      "the grid) at t = {} s; give a larger region (ForcingParams::region_lo/hi; in a case file the body's region_lo and "
+                      "region_hi)",
                       region_.lo[0], region_.hi[0], region_.lo[1], region_.hi[1], region_.lo[2], region_.hi[2], t);
     for (int c = 0; c < 3; ++c) apply_component(exec, c == 0 ? u : (c == 1 ? v : w), c);
     const double rho = params_.density;
@@ -250,6 +250,7 @@ public:
     using Policy = Kokkos::RangePolicy<Exec, Kokkos::IndexType<std::int64_t>>;
     constexpr int A = (C + 1) % 3, B = (C + 2) % 3;
     const bool whole0 = whole_[0], whole1 = whole_[1], whole2 = whole_[2];
+    const int g = grid_.ghosts(), m0 = grid_.cells(0), m1 = grid_.cells(1), m2 = grid_.cells(2);
     Kokkos::parallel_reduce(
         "crosswind::ibm::DirectForcing::force", Policy(exec, 0, n),
         KOKKOS_LAMBDA(const std::int64_t m, double& F, double& Ma, double& Mb, double& P, double& La, double& Lb,
@@ -286,7 +287,13 @@ public:
                 if (po > 0.0) {
                   // u* at x_o without the old pressure gradient the predictor put there (see
                   // the file comment: it keeps the pressure out of the forced values).
-                  const int io = i - di, jo = j - dj, ko = k - dk, so = C == 0 ? io : (C == 1 ? jo : ko);
+                  // On an axis the region spans whole (periodic), the point beyond its end is
+                  // the periodic image inside it, which holds u* already.
+                  int io = i - di, jo = j - dj, ko = k - dk;
+                  if (whole0) io = io < g ? io + m0 : (io > g + m0 - (C == 0 ? 0 : 1) ? io - m0 : io);
+                  if (whole1) jo = jo < g ? jo + m1 : (jo > g + m1 - (C == 1 ? 0 : 1) ? jo - m1 : jo);
+                  if (whole2) ko = ko < g ? ko + m2 : (ko > g + m2 - (C == 2 ? 0 : 1) ? ko - m2 : ko);
+                  const int so = C == 0 ? io : (C == 1 ? jo : ko);
                   const double grad = (static_cast<double>(p(io, jo, ko)) -
                                        static_cast<double>(p(C == 0 ? io - 1 : io, C == 1 ? jo - 1 : jo,
                                                              C == 2 ? ko - 1 : ko))) /
