@@ -44,4 +44,30 @@ if(TARGET crosswind_case)
                    "-DKEPT=${CMAKE_CURRENT_BINARY_DIR}/blow-up/history.csv"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
   set_tests_properties(smoke.crosswind_case_reports_blow_up PROPERTIES LABELS smoke TIMEOUT 60)
+  # Bodies ([[body]]): exit code 1 and the message naming the body, passed through from the
+  # forcing (a body outside the domain) or from the schema (an unknown kind, a missing STL).
+  set(cyl_case "${PROJECT_SOURCE_DIR}/examples/cases/cylinder_re40.toml")
+  add_test(NAME smoke.crosswind_case_body_outside_domain
+           COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=1
+                   "-DARGS=${cyl_case};--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/body-outside;--set;body=[{name = \"ball\", kind = \"sphere\", radius = 0.5, position = [100.0, 0.0, 0.0]}]"
+                   "-DEXPECT=body\\[0\\] 'ball': ibm: the body covers no cell centre of the grid. it is outside the domain"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
+  add_test(NAME smoke.crosswind_case_body_near_face
+           COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=1
+                   "-DARGS=${cyl_case};--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/body-near-face;--set;body=[{name = \"ball\", kind = \"sphere\", radius = 0.9, position = [0.0, 19.6, 0.0]}]"
+                   "-DEXPECT=body\\[0\\] 'ball': ibm: the body's forcing region .* reaches the domain boundary"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
+  add_test(NAME smoke.crosswind_case_body_unknown_kind
+           COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=1
+                   "-DARGS=${cyl_case};--quiet;--set;body=[{name = \"wing\", kind = \"aerofoil\"}]"
+                   "-DEXPECT=body\\[0\\] 'wing': unknown kind \"aerofoil\" \\(expected \"sphere\", \"box\", \"cylinder\", \"truck\" or \"stl\"\\)"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
+  add_test(NAME smoke.crosswind_case_body_missing_stl
+           COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=1
+                   "-DARGS=${cyl_case};--quiet;--set;body=[{name = \"hull\", kind = \"stl\", path = \"hull.stl\"}]"
+                   "-DEXPECT=body\\[0\\] 'hull': cannot read the STL file '.*/examples/cases/hull.stl'"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
+  set_tests_properties(smoke.crosswind_case_body_outside_domain smoke.crosswind_case_body_near_face
+                       smoke.crosswind_case_body_unknown_kind smoke.crosswind_case_body_missing_stl
+                       PROPERTIES LABELS smoke TIMEOUT 60)
 endif()

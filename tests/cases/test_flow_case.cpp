@@ -179,3 +179,146 @@ TEST(FlowCase, BadKeysAndValuesNameTheKey) {
   expect_error({"output.history_interval=0"}, "case key 'output.history_interval' must be >= 1");
   expect_error({"scheme.sgs=smagorinsky_van_driest", "flow.nu=0.0"}, "case key 'flow.nu' must be positive for");
 }
+
+// [[body]] tables (coupling/flow_case_body.hpp): read from a case text, every key checked.
+namespace {
+
+FlowCase read_text(const std::string& text) {
+  io::CaseConfig c(coupling::default_flow_case_toml());
+  c.merge_text(text, "bodies.toml");
+  return coupling::read_flow_case(c);
+}
+
+std::string body_error(const std::string& body_table) {
+  try {
+    read_text("[[body]]\n" + body_table);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_body_error(const std::string& body_table, const std::string& text) {
+  const std::string message = body_error(body_table);
+  EXPECT_NE(message.find(text), std::string::npos) << "expected '" << text << "'\n     got '" << message << "'";
+}
+
+} // namespace
+
+TEST(FlowCaseBodies, CylinderCaseReadsItsBody) {
+  const FlowCase k = read({}, std::string(CROSSWIND_CASES_DIR) + "/cylinder_re40.toml");
+  ASSERT_EQ(k.bodies.size(), 1u);
+  const coupling::BodySpec& b = k.bodies[0];
+  EXPECT_EQ(b.name, "cyl");
+  EXPECT_EQ(b.kind, coupling::BodyKind::cylinder);
+  EXPECT_EQ(b.axis, 2);
+  EXPECT_DOUBLE_EQ(b.radius, 0.5);
+  EXPECT_DOUBLE_EQ(b.length, 4.0);
+  EXPECT_DOUBLE_EQ(b.reference_area, 2.0);
+  EXPECT_FALSE(b.moving());
+  // Cell size 0.05 at the body, multiples of 16 cells.
+  const auto ax = k.axis(0), ay = k.axis(1);
+  for (int i = 0; i < ax.cells(); ++i) {
+    if (ax.node(i + 1) > -0.5 && ax.node(i) < 0.5) {
+      EXPECT_LE(ax.width(i), 0.05 * 1.0001);
+    }
+  }
+  for (int j = 0; j < ay.cells(); ++j) {
+    if (ay.node(j + 1) > -0.5 && ay.node(j) < 0.5) {
+      EXPECT_LE(ay.width(j), 0.05 * 1.0001);
+    }
+  }
+  EXPECT_EQ(ax.cells() % 16, 0);
+  EXPECT_EQ(ay.cells() % 16, 0);
+  // The one body type: the cylinder's distance, in its own frame.
+  const coupling::CaseBody cb = coupling::make_case_body(b);
+  EXPECT_NEAR(cb.distance(1.0, 0.0, 0.3), 0.5, 1e-12);
+  EXPECT_NEAR(cb.distance(0.0, 0.0, 0.0), -0.5, 1e-12);
+}
+
+TEST(FlowCaseBodies, EveryKindAndTheDumpRereads) {
+  const std::string text = R"(
+[[body]]
+name = "ball"
+kind = "sphere"
+radius = 0.25
+position = [0.5, 0.5, 0.5]
+velocity = [0.1, 0.0, 0.0]
+[[body]]
+name = "brick"
+kind = "box"
+size = [0.2, 0.1, 0.3]
+yaw_deg = 30.0
+yaw_rate = 0.5
+[[body]]
+name = "lorry"
+kind = "truck"
+length = 10.0
+wheels = true
+moment_centre = [-5.0, 0.0, 0.0]
+)";
+  const FlowCase k = read_text(text);
+  ASSERT_EQ(k.bodies.size(), 3u);
+  EXPECT_EQ(k.bodies[0].kind, coupling::BodyKind::sphere);
+  EXPECT_TRUE(k.bodies[0].moving());
+  EXPECT_EQ(k.bodies[1].kind, coupling::BodyKind::box);
+  EXPECT_DOUBLE_EQ(k.bodies[1].size[2], 0.3);
+  EXPECT_TRUE(k.bodies[1].moving());
+  EXPECT_EQ(k.bodies[2].kind, coupling::BodyKind::truck);
+  EXPECT_DOUBLE_EQ(k.bodies[2].truck.length, 10.0);
+  EXPECT_DOUBLE_EQ(k.bodies[2].truck.width, body::TruckGeometry{}.width);  // its default
+  EXPECT_TRUE(k.bodies[2].truck.wheels);
+  EXPECT_NEAR(coupling::make_case_body(k.bodies[0]).distance(0.25, 0.0, 0.0), 0.0, 1e-12);
+  EXPECT_NEAR(coupling::make_case_body(k.bodies[1]).distance(0.0, 0.0, 0.2), 0.05, 1e-12);
+  // The motion: the pose at t, the rigid velocity.
+  const ibm::RigidMotion m = coupling::body_motion(k.bodies[1], 2.0);
+  EXPECT_NEAR(m.placement.yaw, 30.0 * 3.14159265358979323846 / 180.0 + 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(m.angular_velocity.z, 0.5);
+  // The resolved configuration (bodies as inline tables) reads back to the same bodies.
+  io::CaseConfig c(coupling::default_flow_case_toml());
+  c.merge_text(text, "bodies.toml");
+  io::CaseConfig again(coupling::default_flow_case_toml());
+  again.merge_text(c.dump(), "dump");
+  EXPECT_EQ(again.dump(), c.dump());
+  const FlowCase r = coupling::read_flow_case(again);
+  ASSERT_EQ(r.bodies.size(), 3u);
+  EXPECT_EQ(r.bodies[2].name, "lorry");
+  // --set takes an inline array of tables too.
+  io::CaseConfig s(coupling::default_flow_case_toml());
+  s.set("body=[{name = \"b\", kind = \"sphere\", radius = 0.1}]");
+  EXPECT_EQ(coupling::read_flow_case(s).bodies.at(0).radius, 0.1);
+}
+
+TEST(FlowCaseBodies, BadBodiesNameTheBodyAndTheKey) {
+  expect_body_error("name = \"wing\"\nkind = \"aerofoil\"\n",
+                    "body[0] 'wing': unknown kind \"aerofoil\" (expected \"sphere\", \"box\", \"cylinder\", \"truck\" or \"stl\")");
+  expect_body_error("name = \"wing\"\nkind = \"sphere\"\nradius = -1\n", "body[0] 'wing': radius must be > 0, got -1");
+  expect_body_error("name = \"c\"\nkind = \"cylinder\"\nlength = 0.0\n", "body[0] 'c': length must be > 0, got 0");
+  expect_body_error("name = \"c\"\nkind = \"cylinder\"\naxis = \"w\"\n", "body[0] 'c': axis must be \"x\", \"y\" or \"z\", got \"w\"");
+  expect_body_error("name = \"hull\"\nkind = \"stl\"\npath = \"no_such_hull.stl\"\n",
+                    "body[0] 'hull': cannot read the STL file './no_such_hull.stl' (path \"no_such_hull.stl\"");
+  expect_body_error("name = \"hull\"\nkind = \"stl\"\n", "body[0] 'hull': path is required for kind \"stl\"");
+  expect_body_error("name = \"b\"\nkind = \"sphere\"\nposition = \"here\"\n",
+                    "body[0] 'b': position must be a point [x, y, z], it is the string \"here\"");
+  expect_body_error("name = \"b\"\nkind = \"sphere\"\nposition = [1.0, \"a\", 0.0]\n",
+                    "body[0] 'b': position must hold numbers, entry 1 is the string \"a\"");
+  expect_body_error("name = \"b\"\nkind = \"sphere\"\nraduis = 0.5\n",
+                    "body[0] 'b': unknown key 'raduis' (did you mean 'radius'?)");
+  expect_body_error("name = \"b\"\nkind = \"sphere\"\nsize = [1.0, 1.0, 1.0]\n",
+                    "body[0] 'b': key 'size' does not apply to kind \"sphere\"");
+  expect_body_error("kind = \"sphere\"\n", "body[0]: name is required");
+  expect_body_error("name = \"a b\"\nkind = \"sphere\"\n", "body[0] 'a b': name must be letters, digits, _ . or -");
+  expect_body_error("name = \"b\"\nkind = \"sphere\"\ndensity = 0.0\n", "body[0] 'b': density must be > 0, got 0");
+  expect_body_error("name = \"b\"\nkind = \"sphere\"\nyaw_deg = \"ten\"\n", "body[0] 'b': yaw_deg must be a number");
+  expect_body_error("name = \"t\"\nkind = \"truck\"\nground_clearance = 2.0\n",
+                    "body[0] 't': truck: ground_clearance 2 m must lie between 0 and container_floor");
+  const std::string twice = [] {
+    try {
+      read_text("[[body]]\nname = \"b\"\nkind = \"sphere\"\n[[body]]\nname = \"b\"\nkind = \"box\"\n");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(twice.find("body[1] 'b': the name appears twice"), std::string::npos) << twice;
+}

@@ -4,6 +4,7 @@
 // case.toml the run wrote reproduces its history.csv to the last digit.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -150,4 +151,61 @@ TEST(FlowCaseRunner, RerunFromCaseTomlReproducesHistory) {
   EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 5);
   EXPECT_EQ(a, b);
   EXPECT_EQ(slurp(first + "/probes.csv"), slurp(second + "/probes.csv"));
+}
+
+// An immersed body through the runner: the Re 40 cylinder for a few steps writes
+// body_cyl.csv, one finite row per step, the drag positive (the forcing stops the stream
+// inside the cylinder on the first step, so fx > 0 from the start).
+TEST(FlowCaseRunner, CylinderBodyWritesItsLoads) {
+  const std::string dir = out_dir + "/cylinder";
+  ASSERT_EQ(run_case("cylinder", std::string(CROSSWIND_CASES_DIR) + "/cylinder_re40.toml --quiet --out \"" + dir +
+                                     "\" --set time.max_steps=4"),
+            0)
+      << slurp(out_dir + "/cylinder.log");
+  const io::CsvTable t = io::CsvTable::read(dir + "/body_cyl.csv");  // every value finite, or it throws
+  ASSERT_EQ(t.rows(), 4u);
+  for (const char* c : {"t", "fx", "fy", "fz", "mx", "my", "mz", "cx", "cy", "cz"}) EXPECT_TRUE(t.has(c)) << c;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    EXPECT_GT(t.column("fx")[r], 0.0) << "row " << r;
+    EXPECT_NEAR(t.column("cx")[r], t.column("fx")[r] / (0.5 * 1.0 * 1.0 * 2.0), 1e-6 * std::abs(t.column("fx")[r]));
+  }
+  EXPECT_GT(t.column("t")[0], 0.0);
+  const std::string log = slurp(out_dir + "/cylinder.log");
+  EXPECT_NE(log.find("body 'cyl': force ("), std::string::npos) << log;
+}
+
+// An stl body, its path relative to the case file's folder: a square prism (1 x 1, longer
+// than the periodic z span, like the cylinder) written as ASCII STL next to a copy of the
+// cylinder case whose [[body]] is replaced by it. (A body with faces across the periodic z
+// span makes DirectForcing read p out of bounds at the w points: see the report.)
+TEST(FlowCaseRunner, StlBodyRunsFromAPathBesideTheCase) {
+  const std::string dir = out_dir + "/stl_case";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream stl(dir + "/cube.stl");
+    stl << "solid cube\n";
+    // Each face as two triangles, corners anticlockwise seen from outside.
+    const double c[8][3] = {{-0.5, -0.5, -2.0}, {0.5, -0.5, -2.0}, {0.5, 0.5, -2.0}, {-0.5, 0.5, -2.0},
+                            {-0.5, -0.5, 2.0},  {0.5, -0.5, 2.0},  {0.5, 0.5, 2.0},  {-0.5, 0.5, 2.0}};
+    const int quads[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+    for (const auto& q : quads)
+      for (const auto& t : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
+        stl << "facet normal 0 0 0\nouter loop\n";
+        for (int v : t) stl << "vertex " << c[v][0] << " " << c[v][1] << " " << c[v][2] << "\n";
+        stl << "endloop\nendfacet\n";
+      }
+    stl << "endsolid cube\n";
+  }
+  std::string text = slurp(std::string(CROSSWIND_CASES_DIR) + "/cylinder_re40.toml");
+  text = text.substr(0, text.find("[[body]]"));
+  text += "[[body]]\nname = \"cube\"\nkind = \"stl\"\npath = \"cube.stl\"\nband = 0.5\n";
+  {
+    std::ofstream(dir + "/cube_case.toml") << text;
+  }
+  ASSERT_EQ(run_case("stl_case", "\"" + dir + "/cube_case.toml\" --quiet --out \"" + dir + "/out\" --set time.max_steps=3"), 0)
+      << slurp(out_dir + "/stl_case.log");
+  const io::CsvTable t = io::CsvTable::read(dir + "/out/body_cube.csv");
+  ASSERT_EQ(t.rows(), 3u);
+  EXPECT_FALSE(t.has("cx"));
+  for (std::size_t r = 0; r < t.rows(); ++r) EXPECT_GT(t.column("fx")[r], 0.0) << "row " << r;
 }

@@ -24,6 +24,7 @@
 #include <toml++/toml.h>
 
 #include <crosswind/core/error.hpp>
+#include <crosswind/coupling/flow_case_body.hpp>
 #include <crosswind/coupling/flow_case_inflow.hpp>
 #include <crosswind/flow/boundary/box_boundary.hpp>
 #include <crosswind/flow/convection/blended.hpp>
@@ -122,6 +123,8 @@ struct FlowCase {
   std::vector<std::array<double, 3>> line_from, line_to;
   std::vector<int> line_points;
   double log_interval = 10.0;   ///< wall time between progress log lines when not on a terminal [s]
+  // [[body]] tables (flow_case_body.hpp): immersed bodies
+  std::vector<BodySpec> bodies;
 
   // Resolved by read_flow_case:
   ConvectionKind convection = ConvectionKind::central2;
@@ -490,6 +493,9 @@ inline void validate_output(FlowCase& k) {
 inline std::string default_flow_case_toml() {
   FlowCase d;
   std::vector<io::SchemaLine> lines;
+  // First, so that it sits before the first [table]: the [[body]] tables (flow_case_body.hpp),
+  // whose keys are checked by read_body_specs, not by the default.
+  lines.push_back({"body", "[]", "immersed bodies: [[body]] tables (docs/cases.md, \"Bodies\")"});
   for (const detail::FlowField& f : detail::flow_fields(d)) lines.push_back({f.key, detail::flow_toml_value(f), f.comment});
   return io::schema_toml("crosswind flow case (crosswind_case). SI units; docs/cases.md describes every key.", lines);
 }
@@ -544,6 +550,7 @@ inline FlowCase read_flow_case(const io::CaseConfig& c) {
         k.poisson.max_iterations);
 
   detail::validate_output(k);
+  k.bodies = read_body_specs(table.get("body"), c.base_dir());
   return k;
 }
 

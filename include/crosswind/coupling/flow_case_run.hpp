@@ -17,6 +17,7 @@
 #include <Kokkos_Core.hpp>
 
 #include <crosswind/coupling/flow_case.hpp>
+#include <crosswind/coupling/flow_case_forcing.hpp>
 #include <crosswind/coupling/flow_case_inflow.hpp>
 #include <crosswind/coupling/flow_run_monitor.hpp>
 #include <crosswind/flow/convection/blended.hpp>
@@ -126,22 +127,48 @@ FlowRunResult run_flow_case(const FlowCase& k, const Convection& scheme, const S
   set_initial_field(s, k);
 
   FlowRunMonitor<Memory> monitor(k, grid, options);
+  // The immersed bodies ([[body]]), one forcing for all; none: it does nothing.
+  CaseBodies<Memory> bodies(k, grid, options.out_dir);
+  // SGS models with wall damping see the bodies' walls too (refreshed every step when a body moves).
+  typename Solver::field_type box_wall, wall;
+  if constexpr (Sgs::needs_wall_distance) {
+    if (!bodies.empty()) {
+      const auto& w0 = s.wall_distance();
+      box_wall = typename Solver::field_type("crosswind::coupling::box_wall_distance", w0.extent(0), w0.extent(1), w0.extent(2));
+      wall = typename Solver::field_type("crosswind::coupling::wall_distance", w0.extent(0), w0.extent(1), w0.extent(2));
+      Kokkos::deep_copy(exec, box_wall, w0);
+      bodies.fill_wall_distance(exec, box_wall, wall);
+      s.set_wall_distance(wall);
+    }
+  }
   monitor.start(exec, s.fields(), s.kinetic_energy(exec));
   while (monitor.running(s.time(), s.steps())) {
     const double stable = s.max_stable_dt(1.0);
     const double dt = monitor.next_dt(s.time(), stable);
     flow::StepStatus st;
     try {
-      st = s.step(exec, dt);
+      if (bodies.any_moving()) {
+        bodies.set_motion(s.time() + dt);
+        if constexpr (Sgs::needs_wall_distance) {
+          bodies.fill_wall_distance(exec, box_wall, wall);
+          s.set_wall_distance(wall);
+        }
+      }
+      st = s.step(exec, dt, bodies);
     } catch (const std::exception& e) {
       monitor.fail(s.steps() + 1, s.time() + dt, e.what());
       break;
     }
+    bodies.record(s.steps(), k.history_interval);
+    monitor.set_note(bodies.progress_note());
     if (!monitor.after_step(exec, s.time(), s.steps(), dt, dt / stable, st, s.kinetic_energy(exec), s.fields())) break;
   }
+  bodies.record(s.steps(), k.history_interval, true);
   std::optional<flow::TaylorGreen> exact;
   if (k.has_exact_solution()) exact = flow::TaylorGreen{k.nu};
-  return monitor.finish(exec, s.fields(), s.time(), s.steps(), exact);
+  FlowRunResult r = monitor.finish(exec, s.fields(), s.time(), s.steps(), exact);
+  r.bodies = bodies.summary();
+  return r;
 }
 
 } // namespace crosswind::coupling

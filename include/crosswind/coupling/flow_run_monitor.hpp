@@ -18,6 +18,7 @@
 ///   vtk/<stem>_<step>.vtr and <stem>.pvd   snapshots at t = 0, every output.vtk_interval
 ///                 and at the end (io/vtk_rectilinear_writer.hpp, io/pvd_collection.hpp)
 ///   line_<name>.csv   s, x, y, z, u, v, w, p along each line at the end
+///   body_<name>.csv   each immersed body's loads (flow_case_forcing.hpp, written by run_flow_case)
 ///   summary.csv   one row: steps, t, wall_seconds, kinetic_energy, max_divergence,
 ///                 max_poisson_iterations, mean_poisson_iterations, steady, and, for a case
 ///                 with an exact solution, velocity_error, pressure_error (written on success)
@@ -73,6 +74,7 @@ struct FlowRunResult {
   bool has_exact = false;       ///< the errors below are set
   double velocity_error = 0.0;  ///< RMS of u, v, w minus the exact solution over the interior faces [m/s]
   double pressure_error = 0.0;  ///< RMS of p minus the exact one, both means removed, over the cells [m²/s²]
+  std::string bodies;           ///< the immersed bodies' last loads, a line each (flow_case_forcing.hpp); "" without
 };
 
 namespace detail {
@@ -129,6 +131,9 @@ public:
   }
 
   const FlowRunResult& result() const { return result_; }
+
+  /// Text appended to the next progress lines (the first body's loads).
+  void set_note(std::string note) { note_ = std::move(note); }
 
   /// The outputs at t = 0 (probes, the first snapshot) and the steady-state reference.
   template <class Exec>
@@ -217,7 +222,7 @@ public:
                   result_.steady_rate, case_.steady_tolerance);
       }
     }
-    progress_.update(t, steps, fmt::format("CFL {:.3f}, Poisson {} it", cfl, st.poisson.iterations));
+    progress_.update(t, steps, fmt::format("CFL {:.3f}, Poisson {} it{}", cfl, st.poisson.iterations, note_));
     return !result_.steady;
   }
 
@@ -355,6 +360,7 @@ private:
   bool row_written_ = true;
   double next_probe_ = 0.0, next_vtk_ = 0.0, last_check_ = 0.0;
   long iterations_ = 0;
+  std::string note_;
   FlowRunResult result_;
 };
 
@@ -375,6 +381,7 @@ inline std::string flow_run_summary(const FlowCase& k, const FlowRunResult& r, c
   if (r.has_exact)
     s += fmt::format("  error against the exact Taylor-Green solution: velocity {:.6e} m/s, pressure {:.6e} m^2/s^2 (RMS)\n",
                      r.velocity_error, r.pressure_error);
+  s += r.bodies;
   if (!r.ok) s += fmt::format("  FAILED at {}\n", r.failure);
   s += fmt::format("  outputs in {}/", out_dir);
   return s;

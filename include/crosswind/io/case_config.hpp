@@ -159,6 +159,15 @@ private:
       for (std::size_t i = 0; i < a->size(); ++i) t += (i ? ", " : "") + value_text(*a->get(i));
       return t + "]";
     }
+    if (const toml::table* t = n.as_table()) {  // an entry of an array of tables ([[body]]), inline
+      std::string text = "{";
+      bool first = true;
+      for (const auto& [k, v] : *t) {
+        text += fmt::format("{}{} = {}", first ? " " : ", ", k.str(), value_text(v));
+        first = false;
+      }
+      return text + " }";
+    }
     return "\"\""; // dates and times: not used in case files
   }
 
