@@ -70,4 +70,12 @@ if(TARGET crosswind_case)
   set_tests_properties(smoke.crosswind_case_body_outside_domain smoke.crosswind_case_body_near_face
                        smoke.crosswind_case_body_unknown_kind smoke.crosswind_case_body_missing_stl
                        PROPERTIES LABELS smoke TIMEOUT 60)
+  # A moving body that leaves its forcing region: exit code 2, the body named.
+  add_test(NAME smoke.crosswind_case_body_leaves_region
+           COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=2
+                   "-DARGS=${cyl_case};--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/body-leaves;--set;time.max_steps=400;--set;body=[{name = \"cyl\", kind = \"cylinder\", radius = 0.5, length = 4.0, velocity = [-1.0, 0.0, 0.0], region_lo = [-0.7, -1.0, -1.0], region_hi = [0.7, 1.0, 1.0]}]"
+                   "-DEXPECT=the run failed at step [0-9]+ .*body\\[0\\] 'cyl': ibm: the body reaches the edge of its forcing region"
+                   "-DKEPT=${CMAKE_CURRENT_BINARY_DIR}/body-leaves/body_cyl.csv"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
+  set_tests_properties(smoke.crosswind_case_body_leaves_region PROPERTIES LABELS smoke TIMEOUT 60)
 endif()

@@ -209,3 +209,26 @@ TEST(FlowCaseRunner, StlBodyRunsFromAPathBesideTheCase) {
   EXPECT_FALSE(t.has("cx"));
   for (std::size_t r = 0; r < t.rows(); ++r) EXPECT_GT(t.column("fx")[r], 0.0) << "row " << r;
 }
+
+// Two bodies, one forcing: a cylinder moving upstream and a box turning at a yaw rate, with
+// the Van Driest model (the wall distance from the bodies, refreshed every step).
+TEST(FlowCaseRunner, MovingBodiesWithWallDamping) {
+  const std::string dir = out_dir + "/moving";
+  const std::string bodies =
+      "body=[{name = \"cyl\", kind = \"cylinder\", radius = 0.5, length = 4.0, velocity = [-1.0, 0.0, 0.0], "
+      "region_lo = [-3.0, -2.0, -1.0], region_hi = [2.0, 2.0, 1.0], reference_area = 2.0}, "
+      "{name = \"box2\", kind = \"box\", size = [0.5, 0.5, 4.0], position = [3.0, 0.0, 0.0], yaw_deg = 45.0, "
+      "yaw_rate = 0.5, region_lo = [2.0, -1.5, -1.0], region_hi = [4.0, 1.5, 1.0]}]";
+  ASSERT_EQ(run_case("moving", std::string(CROSSWIND_CASES_DIR) + "/cylinder_re40.toml --quiet --out \"" + dir +
+                                   "\" --set time.max_steps=10 --set scheme.sgs=smagorinsky_van_driest --set '" +
+                                   bodies + "'"),
+            0)
+      << slurp(out_dir + "/moving.log");
+  const io::CsvTable cyl = io::CsvTable::read(dir + "/body_cyl.csv");
+  const io::CsvTable box = io::CsvTable::read(dir + "/body_box2.csv");
+  ASSERT_EQ(cyl.rows(), 10u);
+  ASSERT_EQ(box.rows(), 10u);
+  EXPECT_GT(cyl.column("fx").back(), 0.0);
+  // The turning box feels a yaw moment.
+  EXPECT_NE(box.column("mz").back(), 0.0);
+}
