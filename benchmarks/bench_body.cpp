@@ -191,7 +191,8 @@ void BM_TruckForcing(benchmark::State& state) {
 
 // The surface loads of a unit-diameter sphere meshed at spacing s (range(0) = 1/s) on a 64³
 // grid: per triangle 7 geometry values read, 2 points × 4 variables × 8 corners gathered,
-// p_s written (576 B), and the 6-sum reduction.
+// p_s written (576 B), and the 6-sum reduction; the pressure's 16 corners each cost a
+// distance evaluation of the sphere (inside or not).
 void BM_SurfaceLoads(benchmark::State& state) {
   const cw::body::Sphere sphere({0, 0, 0}, 0.5);
   cw::body::SurfaceMeshParams mesh;
@@ -203,12 +204,12 @@ void BM_SurfaceLoads(benchmark::State& state) {
   cw::grid::StaggeredFields<double, Mem> f(grid);
   Kokkos::deep_copy(f.u, 1.0);
   cw::ibm::SurfaceLoads<Mem> loads(grid, surface);
-  const cw::ibm::RigidMotion motion{};
+  const cw::ibm::DirectForcing<cw::body::Sphere> forcing(grid, sphere, cw::ibm::RigidMotion{});
   const Exec exec;
   for (auto _ : state) {
     Kokkos::fence();
     const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(loads.evaluate(exec, f, motion, 0.01));
+    benchmark::DoNotOptimize(loads.evaluate(exec, f, forcing, 0.01));
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   const double it = static_cast<double>(state.iterations()), tris = surface.triangle_count();

@@ -50,7 +50,7 @@ if(TARGET crosswind_case)
   add_test(NAME smoke.crosswind_case_body_outside_domain
            COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=1
                    "-DARGS=${cyl_case};--quiet;--out;${CMAKE_CURRENT_BINARY_DIR}/body-outside;--set;body=[{name = \"ball\", kind = \"sphere\", radius = 0.5, position = [100.0, 0.0, 0.0]}]"
-                   "-DEXPECT=body\\[0\\] 'ball': ibm: the body covers no cell centre of the grid. it is outside the domain"
+                   "-DEXPECT=body\\[0\\] 'ball': ibm: the body reaches no cell of the grid. it is outside the domain"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
   add_test(NAME smoke.crosswind_case_body_near_face
            COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=1

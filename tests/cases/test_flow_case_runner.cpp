@@ -232,3 +232,25 @@ TEST(FlowCaseRunner, MovingBodiesWithWallDamping) {
   // The turning box feels a yaw moment.
   EXPECT_NE(box.column("mz").back(), 0.0);
 }
+
+// A body with a closed surface inside the domain gets the surface loads in its CSV and its
+// surface pressure as .vtp at each snapshot, collected in body_<name>.pvd.
+TEST(FlowCaseRunner, BodySurfacePressureAtSnapshots) {
+  const std::string dir = out_dir + "/surface";
+  const std::string body = "body=[{name = \"ball\", kind = \"sphere\", radius = 0.6, reference_area = 1.1}]";
+  ASSERT_EQ(run_case("surface", std::string(CROSSWIND_CASES_DIR) + "/cylinder_re40.toml --quiet --out \"" + dir +
+                                    "\" --set time.max_steps=3 --set output.vtk_interval=0.005 --set '" + body + "'"),
+            0)
+      << slurp(out_dir + "/surface.log");
+  const io::CsvTable t = io::CsvTable::read(dir + "/body_ball.csv");
+  ASSERT_EQ(t.rows(), 3u);
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    EXPECT_TRUE(std::isfinite(t.column("fx_surface")[r])) << "row " << r;
+    EXPECT_GT(t.column("fx_surface")[r], 0.0) << "row " << r;  // the stream pushes the ball downstream
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir + "/body_ball.pvd"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/vtk/body_ball_000000.vtp"));
+  const std::string vtp = slurp(dir + "/vtk/body_ball_000003.vtp");
+  EXPECT_NE(vtp.find("Name=\"cp\""), std::string::npos);
+  EXPECT_NE(vtp.find("Name=\"p\""), std::string::npos);
+}

@@ -64,6 +64,7 @@ struct StreamSetup {
   double far_ratio = 20.0;         // far-field cell size / h
   double kick = 0.0;               // amplitude of an initial cross-flow blob behind the body
                                    // (breaks the symmetry, so vortex shedding starts early)
+  ibm::SurfaceLoadParams surface{};  // of the surface integration
 };
 
 struct LoadSample {
@@ -98,7 +99,7 @@ std::vector<LoadSample> run_stream(const Body& body, const StreamSetup& s, doubl
               grid.cells(2), static_cast<long>(grid.cells(0)) * grid.cells(1) * grid.cells(2), h);
   std::vector<LoadSample> out;
   std::unique_ptr<ibm::SurfaceLoads<>> surface_loads;
-  if (surface) surface_loads = std::make_unique<ibm::SurfaceLoads<>>(grid, *surface);
+  if (surface) surface_loads = std::make_unique<ibm::SurfaceLoads<>>(grid, *surface, s.surface);
   const Kokkos::DefaultExecutionSpace exec;
   while (solver.time() < s.t_end) {
     const double dt = solver.max_stable_dt(s.cfl);
@@ -107,7 +108,7 @@ std::vector<LoadSample> run_stream(const Body& body, const StreamSetup& s, doubl
     const auto& l = forcing.loads();
     out.push_back({l.time, l.force.x, l.force.y, l.force.z, l.moment.x, l.moment.y, l.moment.z});
     if (surface_loads) {
-      const auto sl = surface_loads->evaluate(exec, solver.fields(), forcing.motion(), params.nu);
+      const auto sl = surface_loads->evaluate(exec, solver.fields(), forcing, params.nu);
       out.back().sfx = sl.force.x, out.back().sfy = sl.force.y, out.back().sfz = sl.force.z;
     }
     if (!std::isfinite(l.force.x)) break;

@@ -142,6 +142,7 @@ FlowRunResult run_flow_case(const FlowCase& k, const Convection& scheme, const S
     }
   }
   monitor.start(exec, s.fields(), s.kinetic_energy(exec));
+  if (monitor.snapshots() > 0) bodies.write_surfaces(exec, grid, s.fields(), k.nu, s.time(), s.steps(), options.out_dir);
   while (monitor.running(s.time(), s.steps())) {
     const double stable = s.max_stable_dt(1.0);
     const double dt = monitor.next_dt(s.time(), stable);
@@ -159,14 +160,19 @@ FlowRunResult run_flow_case(const FlowCase& k, const Convection& scheme, const S
       monitor.fail(s.steps() + 1, s.time() + dt, e.what());
       break;
     }
-    bodies.record(s.steps(), k.history_interval);
+    bodies.record(exec, s.fields(), k.nu, s.steps(), k.history_interval);
     monitor.set_note(bodies.progress_note());
-    if (!monitor.after_step(exec, s.time(), s.steps(), dt, dt / stable, st, s.kinetic_energy(exec), s.fields())) break;
+    const std::size_t snapshots = monitor.snapshots();
+    const bool go = monitor.after_step(exec, s.time(), s.steps(), dt, dt / stable, st, s.kinetic_energy(exec), s.fields());
+    if (monitor.snapshots() != snapshots) bodies.write_surfaces(exec, grid, s.fields(), k.nu, s.time(), s.steps(), options.out_dir);
+    if (!go) break;
   }
-  bodies.record(s.steps(), k.history_interval, true);
+  bodies.record(exec, s.fields(), k.nu, s.steps(), k.history_interval, true);
   std::optional<flow::TaylorGreen> exact;
   if (k.has_exact_solution()) exact = flow::TaylorGreen{k.nu};
+  const std::size_t snapshots = monitor.snapshots();
   FlowRunResult r = monitor.finish(exec, s.fields(), s.time(), s.steps(), exact);
+  if (monitor.snapshots() != snapshots) bodies.write_surfaces(exec, grid, s.fields(), k.nu, s.time(), s.steps(), options.out_dir);
   r.bodies = bodies.summary();
   return r;
 }

@@ -260,6 +260,8 @@ public:
 
   /// The path of an output file.
   std::string file(const std::string& name) const { return options_.out_dir + "/" + name; }
+  /// VTK snapshots written so far (0 without VTK output).
+  std::size_t snapshots() const { return pvd_ ? pvd_->entries().size() : 0; }
 
   // Public only because CUDA's extended lambdas may not sit in private member functions.
   template <class Exec>

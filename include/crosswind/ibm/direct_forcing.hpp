@@ -46,8 +46,9 @@
 /// are reduced on the device with the forcing itself; the host receives 7 scalars per
 /// component.
 ///
-/// Region. The forcing acts in a box of cells (`ForcingParams::region_lo/hi`, or the body's
-/// cells at construction grown by `margin_cells`); every array lives on that box only. A body
+/// Region. The forcing acts in a box of cells (`ForcingParams::region_lo/hi`, or the cells
+/// whose centre or a corner is inside the body at construction, grown by `margin_cells`);
+/// every array lives on that box only. A body
 /// that reaches the box's edge is an error naming the box, not a silent loss of forcing.
 
 #include <array>
@@ -58,7 +59,6 @@
 #include <Kokkos_Core.hpp>
 
 #include <crosswind/body/body_contract.hpp>
-#include <crosswind/body/distance_field.hpp>
 #include <crosswind/body/rigid_transform.hpp>
 #include <crosswind/core/detail/cell_loop.hpp>
 #include <crosswind/core/error.hpp>
@@ -381,18 +381,27 @@ private:
                           bhi[d], "xyz"[d]);
       }
     } else {
-      auto field = grid::make_field<grid::Cell, double>(grid_, "ibm::region_distance");
+      // The cells whose centre or one of whose corners is inside: a body that reaches into
+      // a cell past neither (thinner than the cell) is not resolved by it anyway.
       const typename MemSpace::execution_space exec;
-      body::fill_signed_distance(exec, grid_, placed_, field);
       const int nx = grid_.cells(0), ny = grid_.cells(1), nz = grid_.cells(2);
+      const auto cx = grid_.centres(0), cy = grid_.centres(1), cz = grid_.centres(2);
+      const auto ox = grid_.nodes(0), oy = grid_.nodes(1), oz = grid_.nodes(2);
+      const placed_body b = placed_;
       int m[6];
       Kokkos::parallel_reduce(
           "crosswind::ibm::DirectForcing::region",
           Kokkos::MDRangePolicy<typename MemSpace::execution_space, Kokkos::Rank<3>>(exec, {g, g, g},
-                                                                                     {g + nx, g + ny, g + nz}),
+                                                                                     {g + nx + 1, g + ny + 1, g + nz + 1}),
           KOKKOS_LAMBDA(const int i, const int j, const int k, int& l0, int& l1, int& l2, int& h0, int& h1, int& h2) {
-            if (field(i, j, k) < 0.0) {
+            // (i, j, k): the cell's centre (when a cell) and its low corner, the node (i, j, k).
+            const bool cell = i < g + nx && j < g + ny && k < g + nz;
+            if (cell && b.distance(cx(i), cy(j), cz(k)) < 0.0) {
               l0 = i < l0 ? i : l0, l1 = j < l1 ? j : l1, l2 = k < l2 ? k : l2;
+              h0 = i + 1 > h0 ? i + 1 : h0, h1 = j + 1 > h1 ? j + 1 : h1, h2 = k + 1 > h2 ? k + 1 : h2;
+            }
+            if (b.distance(ox(i), oy(j), oz(k)) < 0.0) {  // the cells on both sides of the node
+              l0 = i - 1 < l0 ? i - 1 : l0, l1 = j - 1 < l1 ? j - 1 : l1, l2 = k - 1 < l2 ? k - 1 : l2;
               h0 = i + 1 > h0 ? i + 1 : h0, h1 = j + 1 > h1 ? j + 1 : h1, h2 = k + 1 > h2 ? k + 1 : h2;
             }
           },
@@ -400,8 +409,7 @@ private:
           Kokkos::Max<int>(m[4]), Kokkos::Max<int>(m[5]));
       for (int d = 0; d < 3; ++d) lo[d] = m[d], hi[d] = m[3 + d];
       CROSSWIND_REQUIRE(lo[0] < hi[0] && lo[1] < hi[1] && lo[2] < hi[2],
-                        "ibm: the body covers no cell centre of the grid; it is outside the domain or thinner than a "
-                        "cell");
+                        "ibm: the body reaches no cell of the grid; it is outside the domain");
     }
     for (int d = 0; d < 3; ++d) {
       const int n = grid_.cells(d);

@@ -5,13 +5,17 @@
 /// Cp output (.vtp, body/vtp_writer.hpp).
 ///
 /// Per triangle (centroid x_s, outward unit normal n, area A, placed by the body's pose):
-///  - two points out along the normal, x_1 = x_s + δ n and x_2 = x_s + 2δ n, δ = 1.5 cell
-///    widths at the body by default: far enough that their interpolation stencils hold no
-///    point deeper than half a cell inside the forced layer (grid/point_interpolation.hpp);
-///  - the surface pressure by linear extrapolation, p_s = 2 p(x_1) − p(x_2);
+///  - h_n = Σ_d |n_d| h_d, the extent along n of the cell holding x_s;
+///  - the surface pressure from two points out along the normal, at δ_p = 2 h_n and 2 δ_p,
+///    by linear extrapolation, p_s = 2 p(x_s + δ_p n) − p(x_s + 2 δ_p n), each p from fluid
+///    cell centres only (`fluid_pressure`). Why 2 h_n: the cells within about half a cell of
+///    the surface have all their faces forced, and their pressure drifts with the body's
+///    interior (no velocity depends on it); at h_n the cylinder's pressure drag at Re 40
+///    came out negative, at 1.5 h_n 3 % above the 2 h_n value (Cd_p 0.999, the published
+///    value about 1.0);
 ///  - the wall shear from the velocity relative to the body, u_r = u − u_b, tangential part
-///    u_t = u_r − (u_r·n) n, with u_t(0) = 0 (no slip) and a quadratic through the three
-///    points: ∂u_t/∂n|_0 = (4 u_t(x_1) − u_t(x_2)) / (2δ);
+///    u_t = u_r − (u_r·n) n, at δ_u = 1.5 h_n and 2 δ_u, with u_t(0) = 0 and a
+///    quadratic through the three: ∂u_t/∂n|_0 = (4 u_t(δ_u) − u_t(2δ_u)) / (2 δ_u);
 ///  - the traction on the body t = ρ (−p_s n + ν ∂u_t/∂n) (the normal viscous stress
 ///    vanishes at a rigid no-slip wall by continuity), F = Σ t A, M = Σ (x_s − x_m) × t A.
 /// Everything is reduced on the device (6 sums); the per-triangle p_s stays in a View and
@@ -36,7 +40,8 @@ namespace crosswind::ibm {
 /// Parameters of the surface integration.
 struct SurfaceLoadParams {
   double density = 1.0;  ///< ρ [kg/m³]
-  double offset = 0.0;   ///< δ [m]; 0: 1.5 times the largest cell width found at the surface
+  double velocity_offset = 1.5;  ///< δ_u / h_n: where the shear is sampled (and at 2 δ_u)
+  double pressure_offset = 2.0;  ///< δ_p / h_n: where the pressure is sampled (and at 2 δ_p)
   Vec3 moment_centre{};  ///< x_m in the body frame [m]
 };
 
@@ -54,7 +59,9 @@ public:
                const SurfaceLoadParams& params = {})
       : grid_(grid), params_(params) {
     CROSSWIND_REQUIRE(params.density > 0.0, "surface loads: the density must be positive, got {}", params.density);
-    CROSSWIND_REQUIRE(params.offset >= 0.0, "surface loads: the offset must be >= 0 m, got {}", params.offset);
+    CROSSWIND_REQUIRE(params.velocity_offset > 0.0 && params.pressure_offset > 0.0,
+                      "surface loads: the sampling offsets must be > 0, got {} and {} cell extents",
+                      params.velocity_offset, params.pressure_offset);
     const int n = surface.triangle_count();
     geometry_ = array_type(Kokkos::view_alloc(Kokkos::WithoutInitializing, "crosswind::ibm::SurfaceLoads::geometry"), n, 7);
     pressure_ = Kokkos::View<double*, MemSpace>("crosswind::ibm::SurfaceLoads::pressure", n);
@@ -71,30 +78,45 @@ public:
       for (int k = 0; k < 7; ++k) h(t, k) = row[k];
     }
     Kokkos::deep_copy(geometry_, h);
-    if (params_.offset == 0.0) {
-      // The widest cell containing a triangle's centroid, along any axis (the body in its
-      // own frame, placed at the origin: the grid near it is what matters, so take the
-      // largest width of the grid's cells that a centroid bounding box spans).
-      double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-      for (int t = 0; t < n; ++t)
-        for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], h(t, d)), hi[d] = std::max(hi[d], h(t, d));
-      widest_ = 0.0;
-      span_lo_ = {lo[0], lo[1], lo[2]};
-      span_hi_ = {hi[0], hi[1], hi[2]};
-    }
   }
 
   int triangle_count() const { return static_cast<int>(geometry_.extent(0)); }
 
+  /// p at x from the cell centres that are fluid only (trilinear weights of the other
+  /// corners set to 0, the rest renormalised; none left: the plain interpolation). A cell is
+  /// taken as fluid when its centre lies at least half its largest width outside the body:
+  /// nearer, all six of its faces may be forced (solid or interface points), and then its
+  /// pressure belongs to the body's interior, which no velocity depends on (forced values
+  /// exclude p) and which drifts with the projection's increments — by about 40 per unit
+  /// time at the front of a cylinder at Re 40.
+  template <class View, class Points, class Placed>
+  KOKKOS_INLINE_FUNCTION static double fluid_pressure(const View& p, const Points& cx, const Points& cy, const Points& cz,
+                                                      const Points& wx, const Points& wy, const Points& wz,
+                                                      const Placed& placed, const Vec3& x) {
+    double a, b, c;
+    const int i = grid::locate(cx, x.x, a), j = grid::locate(cy, x.y, b), k = grid::locate(cz, x.z, c);
+    double sum = 0.0, weight = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+      const int di = corner & 1, dj = (corner >> 1) & 1, dk = (corner >> 2) & 1;
+      const double w = (di ? a : 1.0 - a) * (dj ? b : 1.0 - b) * (dk ? c : 1.0 - c);
+      const double h = math::max(wx(i + di), math::max(wy(j + dj), wz(k + dk)));
+      if (placed.distance(cx(i + di), cy(j + dj), cz(k + dk)) < 0.5 * h) continue;
+      sum += w * static_cast<double>(p(i + di, j + dj, k + dk));
+      weight += w;
+    }
+    return weight > 1e-12 ? sum / weight : grid::trilinear(p, i, j, k, a, b, c);
+  }
+
   /// \brief The loads on the body at its pose `motion` from the fields (ghosts filled, as
   /// after a solver step) and the kinematic viscosity ν [m²/s]. Blocks (6 scalars to the
   /// host).
-  template <class Exec, class Scalar>
-  BodyLoads evaluate(const Exec& exec, const grid::StaggeredFields<Scalar, MemSpace>& fields, const RigidMotion& motion,
-                     double nu) {
+  template <class Exec, class Scalar, class Body>
+  BodyLoads evaluate(const Exec& exec, const grid::StaggeredFields<Scalar, MemSpace>& fields,
+                     const DirectForcing<Body, MemSpace, Scalar>& forcing, double nu) {
+    const RigidMotion& motion = forcing.motion();
+    const auto placed = forcing.placed();
     const body::RigidTransform<Unit> pose(Unit{}, motion.placement);
-    if (params_.offset == 0.0 && widest_ == 0.0) widest_ = widest_cell_near(pose);
-    const double delta = params_.offset > 0.0 ? params_.offset : 1.5 * widest_;
+    const double velocity_offset = params_.velocity_offset, pressure_offset = params_.pressure_offset;
     const RigidVelocity ub(motion);
     const Vec3 xm = pose.to_query_frame(params_.moment_centre);
     const auto geo = geometry_;
@@ -102,6 +124,7 @@ public:
     const auto u = fields.u, v = fields.v, w = fields.w, p = fields.p;
     const auto nx = grid_.nodes(0), ny = grid_.nodes(1), nz = grid_.nodes(2);
     const auto cx = grid_.centres(0), cy = grid_.centres(1), cz = grid_.centres(2);
+    const auto wx = grid_.widths(0), wy = grid_.widths(1), wz = grid_.widths(2);
     const double rho = params_.density;
     double s[6] = {0, 0, 0, 0, 0, 0};
     Kokkos::parallel_reduce(
@@ -110,19 +133,25 @@ public:
           const Vec3 xs = pose.to_query_frame(Vec3{geo(t, 0), geo(t, 1), geo(t, 2)});
           const Vec3 n = pose.to_query_frame(Vec3{geo(t, 3), geo(t, 4), geo(t, 5)}) - pose.translation;
           const double area = geo(t, 6);
+          // h_n = Σ |n_d| h_d, the extent along n of the cell holding x_s: the trilinear
+          // stencil of a point at δ out along n reaches δ − h_n deep.
+          double a;
+          const double hn = math::abs(n.x) * wx(grid::locate(nx, xs.x, a)) + math::abs(n.y) * wy(grid::locate(ny, xs.y, a)) +
+                            math::abs(n.z) * wz(grid::locate(nz, xs.z, a));
+          const double dv = velocity_offset * hn, dp = pressure_offset * hn;
           double p_at[2];
           Vec3 ut[2];
           for (int q = 0; q < 2; ++q) {
-            const Vec3 x = xs + ((q + 1) * delta) * n;
-            p_at[q] = grid::interpolate(p, cx, cy, cz, x.x, x.y, x.z);
-            const Vec3 vel{grid::interpolate(u, nx, cy, cz, x.x, x.y, x.z), grid::interpolate(v, cx, ny, cz, x.x, x.y, x.z),
-                           grid::interpolate(w, cx, cy, nz, x.x, x.y, x.z)};
-            const Vec3 rel = vel - ub.at(x);
+            const Vec3 xp = xs + ((q + 1) * dp) * n, xv = xs + ((q + 1) * dv) * n;
+            p_at[q] = fluid_pressure(p, cx, cy, cz, wx, wy, wz, placed, xp);
+            const Vec3 vel{grid::interpolate(u, nx, cy, cz, xv.x, xv.y, xv.z), grid::interpolate(v, cx, ny, cz, xv.x, xv.y, xv.z),
+                           grid::interpolate(w, cx, cy, nz, xv.x, xv.y, xv.z)};
+            const Vec3 rel = vel - ub.at(xv);
             ut[q] = rel - dot(rel, n) * n;
           }
           const double p_s = 2.0 * p_at[0] - p_at[1];
           ps(t) = p_s;
-          const Vec3 shear = (nu / (2.0 * delta)) * (4.0 * ut[0] - ut[1]);  // ν ∂u_t/∂n at the wall
+          const Vec3 shear = (nu / (2.0 * dv)) * (4.0 * ut[0] - ut[1]);  // ν ∂u_t/∂n at the wall
           const Vec3 traction = rho * ((-p_s) * n + shear);
           const Vec3 df = area * traction;
           const Vec3 dm = cross(xs - xm, df);
@@ -146,42 +175,16 @@ public:
     return std::vector<double>(h.data(), h.data() + h.extent(0));
   }
 
-  /// δ used by the last evaluation [m].
-  double offset() const { return params_.offset > 0.0 ? params_.offset : 1.5 * widest_; }
-
 private:
   // A body with no surface: only its pose's transform is used.
   struct Unit {
     KOKKOS_INLINE_FUNCTION double distance(double, double, double) const { return 0.0; }
   };
 
-  // The largest cell width, along any axis, of the cells the placed surface's bounding box
-  // covers (the corners of the body-frame box of centroids, placed).
-  double widest_cell_near(const body::RigidTransform<Unit>& pose) const {
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for (int corner = 0; corner < 8; ++corner) {
-      const Vec3 c{corner & 1 ? span_hi_.x : span_lo_.x, corner & 2 ? span_hi_.y : span_lo_.y,
-                   corner & 4 ? span_hi_.z : span_lo_.z};
-      const Vec3 x = pose.to_query_frame(c);
-      const double xa[3] = {x.x, x.y, x.z};
-      for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], xa[d]), hi[d] = std::max(hi[d], xa[d]);
-    }
-    double widest = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      const grid::Axis& a = grid_.axis(d);
-      for (int i = 0; i < a.cells(); ++i)
-        if (a.node(i + 1) >= lo[d] && a.node(i) <= hi[d]) widest = std::max(widest, a.width(i));
-    }
-    CROSSWIND_REQUIRE(widest > 0.0, "surface loads: the body's surface lies outside the grid");
-    return widest;
-  }
-
   grid_type grid_;
   SurfaceLoadParams params_;
   array_type geometry_;  // per triangle: centroid (3), outward normal (3), area (body frame)
   Kokkos::View<double*, MemSpace> pressure_;
-  double widest_ = 0.0;
-  Vec3 span_lo_{}, span_hi_{};
 };
 
 } // namespace crosswind::ibm
