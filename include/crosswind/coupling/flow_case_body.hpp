@@ -31,6 +31,7 @@
 #include <crosswind/core/error.hpp>
 #include <crosswind/core/kokkos_compat.hpp>
 #include <crosswind/ibm/rigid_motion.hpp>
+#include <crosswind/io/case_config.hpp>
 #include <crosswind/io/probes.hpp>
 
 namespace crosswind::coupling {
@@ -174,32 +175,20 @@ inline std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-inline std::string toml_kind(const toml::node& n) {
-  switch (n.type()) {
-  case toml::node_type::table: return "a table";
-  case toml::node_type::array: return "an array";
-  case toml::node_type::string: return fmt::format("the string \"{}\"", *n.value<std::string>());
-  case toml::node_type::integer:
-  case toml::node_type::floating_point: return fmt::format("the number {}", *n.value<double>());
-  case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
-  default: return "a date/time";
-  }
-}
-
 /// Reads and checks one `[[body]]` table; `where` is "body[i]", `base_dir` the case file's folder.
 inline BodySpec read_body_spec(const toml::table& t, std::size_t index, const std::string& base_dir) {
   BodySpec b;
   std::string who = fmt::format("body[{}]", index);
   auto fail = [&](const std::string& what) { throw Error(fmt::format("{}: {}", who, what)); };
   if (const toml::node* n = t.get("name")) {
-    if (!n->is_string()) fail(fmt::format("name must be a string, it is {}", toml_kind(*n)));
+    if (!n->is_string()) fail(fmt::format("name must be a string, it is {}", io::toml_kind(*n)));
     b.name = *n->value<std::string>();
   }
   if (b.name.empty()) fail("name is required (it names body_<name>.csv)");
   who = fmt::format("body[{}] '{}'", index, b.name);
   if (!io::detail::valid_probe_name(b.name)) fail("name must be letters, digits, _ . or -");
   if (const toml::node* n = t.get("kind")) {
-    if (!n->is_string()) fail(fmt::format("kind must be a string, it is {}", toml_kind(*n)));
+    if (!n->is_string()) fail(fmt::format("kind must be a string, it is {}", io::toml_kind(*n)));
     b.kind_name = *n->value<std::string>();
   } else {
     fail("kind is required (\"sphere\", \"box\", \"cylinder\", \"truck\" or \"stl\")");
@@ -239,29 +228,29 @@ inline BodySpec read_body_spec(const toml::table& t, std::size_t index, const st
       const std::string& key;
       const std::function<void(const std::string&)>& fail;
       void operator()(double* x) const {
-        if (!n.is_number()) fail(fmt::format("{} must be a number, it is {}", key, toml_kind(n)));
+        if (!n.is_number()) fail(fmt::format("{} must be a number, it is {}", key, io::toml_kind(n)));
         *x = *n.value<double>();
         if (!std::isfinite(*x)) fail(fmt::format("{} must be finite", key));
       }
       void operator()(int* x) const {
-        if (!n.is_integer()) fail(fmt::format("{} must be an integer, it is {}", key, toml_kind(n)));
+        if (!n.is_integer()) fail(fmt::format("{} must be an integer, it is {}", key, io::toml_kind(n)));
         *x = static_cast<int>(*n.value<int64_t>());
       }
       void operator()(bool* x) const {
-        if (!n.is_boolean()) fail(fmt::format("{} must be true or false, it is {}", key, toml_kind(n)));
+        if (!n.is_boolean()) fail(fmt::format("{} must be true or false, it is {}", key, io::toml_kind(n)));
         *x = *n.value<bool>();
       }
       void operator()(std::string* x) const {
-        if (!n.is_string()) fail(fmt::format("{} must be a string, it is {}", key, toml_kind(n)));
+        if (!n.is_string()) fail(fmt::format("{} must be a string, it is {}", key, io::toml_kind(n)));
         *x = *n.value<std::string>();
       }
       void operator()(BodyPoint* p) const {
         const toml::array* a = n.as_array();
         if (a == nullptr || a->size() != 3)
-          fail(fmt::format("{} must be a point [x, y, z], it is {}", key, toml_kind(n)));
+          fail(fmt::format("{} must be a point [x, y, z], it is {}", key, io::toml_kind(n)));
         for (std::size_t i = 0; i < 3; ++i) {
           const toml::node* e = a->get(i);
-          if (!e->is_number()) fail(fmt::format("{} must hold numbers, entry {} is {}", key, i, toml_kind(*e)));
+          if (!e->is_number()) fail(fmt::format("{} must hold numbers, entry {} is {}", key, i, io::toml_kind(*e)));
           (*p)[i] = *e->value<double>();
           if (!std::isfinite((*p)[i])) fail(fmt::format("{} must be finite", key));
         }
@@ -322,7 +311,7 @@ inline std::vector<BodySpec> read_body_specs(const toml::node* body, const std::
   std::vector<BodySpec> out;
   if (body == nullptr) return out;
   const toml::array* a = body->as_array();
-  if (a == nullptr) throw Error(fmt::format("case key 'body' must be an array of [[body]] tables, it is {}", detail::toml_kind(*body)));
+  if (a == nullptr) throw Error(fmt::format("case key 'body' must be an array of [[body]] tables, it is {}", io::toml_kind(*body)));
   std::set<std::string> names;
   for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::table* t = a->get(i)->as_table();

@@ -18,6 +18,19 @@
 
 namespace crosswind::io {
 
+/// What a TOML value is, for error messages ("a table", "the number 3", …).
+inline std::string toml_kind(const toml::node& n) {
+  switch (n.type()) {
+  case toml::node_type::table: return "a table";
+  case toml::node_type::array: return "an array";
+  case toml::node_type::string: return fmt::format("the string \"{}\"", *n.value<std::string>());
+  case toml::node_type::integer:
+  case toml::node_type::floating_point: return fmt::format("the number {}", *n.value<double>());
+  case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
+  default: return "a date/time";
+  }
+}
+
 class CaseConfig {
 public:
   /// \param default_toml the embedded default (every key of the schema)
@@ -179,17 +192,7 @@ private:
       if (v.is_table()) dump_table(*v.as_table(), name.empty() ? std::string(k.str()) : name + "." + std::string(k.str()), out);
   }
 
-  static std::string kind(const toml::node& n) {
-    switch (n.type()) {
-      case toml::node_type::table: return "a table";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::string: return fmt::format("the string \"{}\"", *n.value<std::string>());
-      case toml::node_type::integer:
-      case toml::node_type::floating_point: return fmt::format("the number {}", *n.value<double>());
-      case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
-      default: return "a date/time";
-    }
-  }
+  static std::string kind(const toml::node& n) { return toml_kind(n); }
 
   static bool same_kind(const toml::node& a, const toml::node& b) {
     if (a.is_number() && b.is_number()) return true;
