@@ -3,7 +3,8 @@ target_link_libraries(truck_gust PRIVATE crosswind::crosswind crosswind_warnings
 target_compile_definitions(truck_gust PRIVATE CROSSWIND_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 add_test(NAME smoke.truck_gust
-         COMMAND truck_gust --preset smoke --out "${CMAKE_CURRENT_BINARY_DIR}/smoke-out")
+         COMMAND truck_gust --preset smoke --variants quasi-steady,quasi-steady-fixed,strip
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/smoke-out")
 set_tests_properties(smoke.truck_gust PROPERTIES LABELS smoke TIMEOUT 120 FIXTURES_SETUP truck_gust_smoke)
 add_test(NAME smoke.truck_gust_outputs
          COMMAND "${CMAKE_COMMAND}" "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke-out" -DEND=6

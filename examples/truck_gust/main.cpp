@@ -56,7 +56,7 @@ bool is_les(const std::string& variant) { return variant == "coupled" || variant
 
 struct Options {
   std::string case_file;
-  std::vector<std::string> variants{"quasi-steady", "quasi-steady-fixed", "strip"};
+  std::vector<std::string> variants{"coupled", "one-way", "quasi-steady", "quasi-steady-fixed", "strip"};
   std::vector<std::string> sets;
   std::string preset = "default";
   std::string out = "out/truck_gust";
@@ -238,9 +238,10 @@ RunSummary run_les(const TruckGustCase& k, const Motion& motion, const std::stri
   using Les = cw::coupling::TruckGustLes<Motion>;
   const auto grid = cw::coupling::truck_gust_grid<typename Les::memory_space>(k);
   const double h[3] = {grid.axis(0).min_width(), grid.axis(1).min_width(), grid.axis(2).min_width()};
-  cw::log::info("{}: LES on {} x {} x {} = {} cells, finest cells {:.3f} x {:.3f} x {:.3f} m, dt {} s, {} mesh motion",
+  cw::log::info("{}: LES on {} x {} x {} = {} cells, finest cells {:.3f} x {:.3f} x {:.3f} m, {} cells along the "
+                "body, dt {} s, {} mesh motion",
                 variant, grid.cells(0), grid.cells(1), grid.cells(2), grid.cells(0) * grid.cells(1) * grid.cells(2), h[0],
-                h[1], h[2], k.les.dt, Motion::name);
+                h[1], h[2], grid.axis(0).cells_within(k.x_tail(), k.x_nose()), k.les.dt, Motion::name);
   const cw::coupling::TruckGustBody body(k, grid);
   const cw::aero::LesCouplingParams coupling = cw::coupling::truck_gust_coupling(k, grid);
   cw::log::info("{}: the gust's edges are averaged over {:.2f} m (two of the longest cells)", variant,

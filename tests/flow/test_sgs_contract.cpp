@@ -45,6 +45,20 @@ TEST(SgsContract, VanDriestUsesTheLogLawAwayFromTheSublayer) {
   EXPECT_NEAR(vd.factor(shear(1.0, y, U)), 1.0 - std::exp(-y * ut / nu / 26.0), 1e-6);
 }
 
+// The far-field shortcut returns 1 only where the full law of the wall rounds to 1 too:
+// the factor equals 1 - exp(-y+/A+) with the iterated u_tau, bit for bit, on both sides
+// of the shortcut's threshold (sublayer y+ = 40 A+ = 1040) and far beyond it.
+TEST(SgsContract, VanDriestFarFieldShortcutIsExact) {
+  VanDriest vd;
+  const double nu = vd.params.nu;
+  for (double U : {0.3, 3.0, 30.0, 60.0})
+    for (double ys : {900.0, 1000.0, 1039.0, 1041.0, 1100.0, 5000.0, 1e5}) {
+      const double y = ys * ys * nu / U;  // sublayer estimate sqrt(U y / nu) = ys
+      const double full = 1.0 - std::exp(-y * vd.friction_velocity(U, y) / nu / vd.params.a_plus);
+      EXPECT_EQ(vd.factor(shear(1.0, y, U)), full) << "U " << U << " sublayer y+ " << ys;
+    }
+}
+
 TEST(SgsContract, WaleIsZeroForPureShearAndPositiveWithRotation) {
   EXPECT_EQ(Wale{}.nu_t(shear(3.0)), 0.0);
   CellState<double> s = shear(0.0);

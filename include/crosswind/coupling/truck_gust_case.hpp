@@ -49,19 +49,20 @@ struct BodyOutline {
 /// The flow of the LES variants (`coupled`, `one-way`): its box around the truck, the grid,
 /// the schemes and the outputs. The grid origin is the CG; x along the truck, forward.
 struct LesSpec {
-  int cells_x = 96, cells_y = 48, cells_z = 32;  ///< cells per axis (multigrid: multiples of 8 coarsen well)
+  int cells_x = 80, cells_y = 28, cells_z = 20;  ///< cells per axis (48 along the default truck; multigrid: multiples of 4 coarsen well)
   double upstream = 24.0;     ///< nose to the inlet [m]
   double downstream = 36.0;   ///< tail to the outlet [m]
   double half_width = 18.0;   ///< centre line to each side plane [m]
   double height = 16.0;       ///< road to the top [m]
-  double stretch_ratio = 8.0; ///< far-field cell size over the cell size at the truck [-]
+  double stretch_ratio = 12.0; ///< far-field cell size over the cell size at the truck [-]
   double margin = 1.0;        ///< the fine band reaches this far beyond the body on each side [m]
   double transition = 2.0;    ///< width of the tanh transition from fine to coarse cells [m] (grid/axis.hpp)
-  double dt = 1.0e-3;         ///< flow step = coupling step [s] (local CFL about 0.37 in the gust on the default grid)
+  double dt = 1.25e-3;        ///< flow step = coupling step [s] (largest local CFL 0.42 in the gust on the default grid)
   double spinup = 1.0;        ///< flow time before t = 0 with the truck held at its initial state [s]
   double cfl_limit = 1.0;     ///< a step above this local CFL number stops the run [-] (a blow-up guard)
   double load_filter = 0.02;  ///< time constant of the low-pass filter on the loads the vehicle gets [s] (aero/les.hpp)
   double nu = 1.5e-5;         ///< kinematic viscosity of air [m^2/s]
+  double poisson_tolerance = 1.0e-6;  ///< relative residual of each step's pressure solve [-] (docs/theory.md)
   double cs = 0.15;           ///< Smagorinsky constant (paper: 0.15)
   double a_plus = 26.0;       ///< Van Driest A+ (paper: 26)
   double upwind_share = 0.05; ///< upwind share of the central scheme away from the inlet (paper: 0.05)
@@ -225,6 +226,7 @@ inline std::vector<Field> fields(TruckGustCase& k) {
       {"les.cfl_limit", &l.cfl_limit, "a flow step above this CFL number stops the run"},
       {"les.load_filter", &l.load_filter, "time constant of the low-pass filter on Fw, Mw [s] (0: none)"},
       {"les.nu", &l.nu, "kinematic viscosity [m^2/s]"},
+      {"les.poisson_tolerance", &l.poisson_tolerance, "relative residual of each step's pressure solve"},
       {"les.cs", &l.cs, "Smagorinsky constant (paper: 0.15)"},
       {"les.a_plus", &l.a_plus, "Van Driest A+ (paper: 26)"},
       {"les.upwind_share", &l.upwind_share, "upwind share of the central scheme (paper: 0.05)"},
@@ -325,6 +327,8 @@ inline void validate_les(const TruckGustCase& k) {
   CROSSWIND_REQUIRE(l.spinup >= 0.0, "les.spinup must be >= 0, got {} s", l.spinup);
   CROSSWIND_REQUIRE(l.load_filter >= 0.0, "les.load_filter must be >= 0, got {} s", l.load_filter);
   CROSSWIND_REQUIRE(l.nu > 0.0, "les.nu must be positive, got {} m^2/s", l.nu);
+  CROSSWIND_REQUIRE(l.poisson_tolerance > 0.0 && l.poisson_tolerance < 1.0,
+                    "les.poisson_tolerance must be in (0, 1), got {}", l.poisson_tolerance);
   CROSSWIND_REQUIRE(l.cs > 0.0 && l.a_plus > 0.0, "les.cs and les.a_plus must be positive, got {} and {}", l.cs, l.a_plus);
   CROSSWIND_REQUIRE(l.upwind_share >= 0.0 && l.upwind_share <= 1.0, "les.upwind_share must lie in [0, 1], got {}",
                     l.upwind_share);

@@ -113,6 +113,7 @@ TruckGustFlow truck_gust_flow(const TruckGustCase& k, const grid::RectilinearGri
   sgs.damping.params.a_plus = l.a_plus;
   flow::LesParams p;
   p.nu = l.nu;
+  p.poisson.relative_tolerance = l.poisson_tolerance;
   return TruckGustFlow(grid, truck_gust_boundary(), p, scheme, sgs);
 }
 

@@ -87,6 +87,12 @@ public:
   const std::vector<double>& nodes() const { return x_; }
 
   /// Narrowest and widest cell [m].
+  /// Cells whose centre lies in [a, b]: the resolution of a body spanning it.
+  int cells_within(double a, double b) const {
+    int n = 0;
+    for (int i = 0; i < cells(); ++i) n += centre(i) >= a && centre(i) <= b;
+    return n;
+  }
   double min_width() const {
     double w = width(0);
     for (int i = 1; i < cells(); ++i) w = std::min(w, width(i));

@@ -13,6 +13,13 @@
 ///     8 fixed-point iterations from the sublayer estimate (the map contracts strongly:
 ///     its derivative is 1/(κ |U|/u_τ) < 0.25 there).
 /// For u = S·y this gives exactly u_τ = sqrt(ν S) in the sublayer, the wall shear stress.
+///
+/// Shortcut. Above the sublayer every iterate of the log law has u_τ above the sublayer
+/// estimate (the law's right side ln(y⁺)/κ + B is far below the sublayer y⁺_s = sqrt(|U| y/ν)
+/// once that exceeds 11), so y⁺ > y⁺_s. When y⁺_s > 40 A⁺, exp(−y⁺/A⁺) < e⁻⁴⁰ < 2⁻⁵⁵ and
+/// 1 − exp(−y⁺/A⁺) rounds to 1 in double (and float): f_d = 1 is returned without the eight
+/// logarithms, bit for bit what they would give. Around a truck at highway speed that is
+/// every cell farther than about 0.5 m from the body, most of the grid.
 
 #include <crosswind/core/kokkos_compat.hpp>
 #include <crosswind/flow/sgs/sgs_contract.hpp>
@@ -57,8 +64,11 @@ struct VanDriest {
                                     s.velocity[2] * s.velocity[2]);
     const Scalar y = s.wall_distance;
     if (!(y > Scalar(0)) || !(speed > Scalar(0))) return Scalar(0);  // at the wall, or u_τ = 0
+    // Far from the wall f_d is 1 to the last bit: skip the log law (file comment).
+    const Scalar a_plus = static_cast<Scalar>(params.a_plus);
+    if (math::sqrt(speed * y / static_cast<Scalar>(params.nu)) > Scalar(40) * a_plus) return Scalar(1);
     const Scalar yplus = y * friction_velocity(speed, y) / static_cast<Scalar>(params.nu);
-    return Scalar(1) - math::exp(-yplus / static_cast<Scalar>(params.a_plus));
+    return Scalar(1) - math::exp(-yplus / a_plus);
   }
 };
 
