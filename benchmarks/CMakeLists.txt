@@ -26,3 +26,9 @@ target_link_libraries(bench_body PRIVATE crosswind::crosswind benchmark::benchma
 target_compile_definitions(bench_body PRIVATE CROSSWIND_GIT_HASH="${crosswind_git_hash}")
 add_test(NAME smoke.bench_body COMMAND bench_body --benchmark_min_time=0.001 "--benchmark_filter=/64|Build|/16")
 set_tests_properties(smoke.bench_body PROPERTIES LABELS smoke TIMEOUT 120)
+
+add_executable(bench_truck_gust bench_truck_gust.cpp)
+target_link_libraries(bench_truck_gust PRIVATE crosswind::crosswind benchmark::benchmark crosswind_warnings)
+target_compile_definitions(bench_truck_gust PRIVATE CROSSWIND_GIT_HASH="${crosswind_git_hash}")
+add_test(NAME smoke.bench_truck_gust COMMAND bench_truck_gust --benchmark_min_time=0.001 "--benchmark_filter=/0/6")
+set_tests_properties(smoke.bench_truck_gust PROPERTIES LABELS smoke TIMEOUT 120)
