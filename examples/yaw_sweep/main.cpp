@@ -35,6 +35,7 @@
 #include <fmt/format.h>
 
 #include <crosswind/aero/odd_polynomial.hpp>
+#include <crosswind/aero/yaw_sweep.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/core/log.hpp>
 #include <crosswind/coupling/truck_gust_case.hpp>
@@ -358,7 +359,7 @@ int main(int argc, char** argv) {
 
     const double dt = k.les.dt;
     const double q = 0.5 * k.aero.rho * VR * VR;
-    const double S = k.aero.S, L = k.aero.L, sigma = k.aero.moment_sign, x_ref = k.aero.x_moment_ref;
+    const double S = k.aero.S;
     const auto steps_of = [dt](double t) { return static_cast<long>(std::llround(t / dt)); };
     const int g = grid.ghosts();
     const int ref_i = g + grid.cells(0) - 1, ref_j = g + grid.cells(1) / 2, ref_k = g + grid.cells(2) / 2;
@@ -402,8 +403,9 @@ int main(int argc, char** argv) {
         step();
         const cw::ibm::BodyLoads& l = forcing.loads();
         const double Fw = -l.force.x * sb + l.force.y * cb, Mw = l.moment.z;
-        r.cs.add(Fw / (q * S));
-        r.cym.add((Mw - x_ref * Fw) / (sigma * q * S * L));
+        const cw::aero::SweepCoefficients c = cw::aero::sweep_coefficients(k.aero, VR, Fw, Mw);
+        r.cs.add(c.Cs);
+        r.cym.add(c.Cym);
         fw_sum += Fw;
         mw_sum += Mw;
         if ((n + 1) % sw.surface_interval == 0 || n + 1 == avg) {
@@ -449,32 +451,21 @@ int main(int argc, char** argv) {
                  r.cs_surface, r.x_cp, r.x_cp_surface});
     }
 
-    // strip_distribution.csv: f at the slice midpoints and the two ends (held from the
-    // neighbouring midpoint), normalised so its trapezoidal integral is 1 — the rule the
-    // loader of aero/strip_theory.hpp applies. Rows for beta > 0 with a positive side force
-    // only (at beta = 0 the shape of a vanishing force is undefined; the loader gives |beta|
-    // below the first row that row's shape).
+    // strip_distribution.csv (aero/yaw_sweep.hpp): rows for beta > 0 with a positive side
+    // force only (at beta = 0 the shape of a vanishing force is undefined; the loader gives
+    // |beta| below the first row that row's shape).
     int rows = 0;
     {
-      std::vector<double> s_nodes{0.0};
-      for (int i = 0; i < sw.slices; ++i) s_nodes.push_back((i + 0.5) * ds);
-      s_nodes.push_back(length);
       cw::io::CsvWriter csv(o.out + "/strip_distribution.csv", {"beta_deg", "s", "f"}, 12);
       for (const auto& r : results) {
-        double total = 0.0;
-        for (double f : r.slice_force) total += f;
         if (r.beta_deg <= 0.0) continue;
-        if (!(total > 0.0)) {
-          cw::log::warning("beta {} deg: the surface pressure's side force is {} N, not positive; no distribution row",
-                           r.beta_deg, total);
+        std::vector<double> s_nodes, f;
+        if (!cw::aero::side_force_density(r.slice_force, length, s_nodes, f)) {
+          cw::log::warning("beta {} deg: the surface pressure's side force is not positive; no distribution row",
+                           r.beta_deg);
           continue;
         }
-        std::vector<double> f{r.slice_force.front() / (ds * total)};
-        for (double v : r.slice_force) f.push_back(v / (ds * total));
-        f.push_back(f.back());
-        double integral = 0.0;
-        for (std::size_t n = 1; n < f.size(); ++n) integral += 0.5 * (s_nodes[n] - s_nodes[n - 1]) * (f[n] + f[n - 1]);
-        for (std::size_t n = 0; n < f.size(); ++n) csv.row({r.beta_deg, s_nodes[n], f[n] / integral});
+        for (std::size_t n = 0; n < f.size(); ++n) csv.row({r.beta_deg, s_nodes[n], f[n]});
         ++rows;
       }
     }

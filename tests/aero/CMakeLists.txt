@@ -2,7 +2,7 @@
 # verification) in a second executable that building test_aero also builds.
 crosswind_add_test(test_aero
   SOURCES test_contract.cpp test_odd_polynomial.cpp test_relative_wind.cpp test_quasi_steady.cpp
-          test_replay.cpp test_load_distribution.cpp test_motion.cpp
+          test_replay.cpp test_load_distribution.cpp test_motion.cpp test_yaw_sweep.cpp
   LABELS unit)
 crosswind_add_test(test_aero_verification
   SOURCES test_strip_theory.cpp test_fit.cpp test_mirror.cpp test_les_provider.cpp
