@@ -128,11 +128,15 @@ SweepSpec read_sweep(const cw::io::CaseConfig& c, const TruckGustCase& k) {
   return s;
 }
 
-// Presets change the resolution and the windows, never the physics. The default keeps the
-// truck gust case's grid (the sweep calibrates the model that stands in for that LES) at twice
-// its step: in the uniform stream of V_R the local CFL number stays below 0.8 up to 45 deg.
+// Presets change the resolution and the windows, never the physics. The default runs on the
+// 96 x 48 x 32 grid (51 cells along the truck), finer than truck_gust's default of 44 800
+// cells: a calibration is run once and read many times. Its step is 2 ms with the pressure
+// solved to 1e-8, the set-up of the sweep in docs/validation.md; in the uniform stream of V_R
+// the local CFL number stays below 0.8 up to 45 deg.
 std::string preset_toml(const std::string& name) {
-  if (name == "default") return "[les]\ndt = 0.002\n";
+  if (name == "default")
+    return "[les]\ncells_x = 96\ncells_y = 48\ncells_z = 32\nstretch_ratio = 8.0\ndt = 0.002\n"
+           "poisson_tolerance = 1e-8\n";
   if (name == "smoke")
     return "[les]\ncells_x = 32\ncells_y = 16\ncells_z = 16\nstretch_ratio = 4.0\ndt = 0.004\n"
            "[sweep]\nbeta_deg = [0.0, 15.0, 30.0]\ninitial_spinup = 0.4\nspinup = 0.2\naverage = 0.4\nfit_degree = 3\n"
