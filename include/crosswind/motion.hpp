@@ -4,3 +4,4 @@
 #include <crosswind/motion/fixed_attitude.hpp>
 #include <crosswind/motion/motion_contract.hpp>
 #include <crosswind/motion/moving_body.hpp>
+#include <crosswind/motion/rotating_frame.hpp>

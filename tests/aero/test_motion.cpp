@@ -10,6 +10,7 @@ namespace cw = crosswind;
 
 static_assert(cw::motion::is_mesh_motion_v<cw::motion::MovingBody>);
 static_assert(cw::motion::is_mesh_motion_v<cw::motion::FixedAttitude>);
+static_assert(cw::motion::is_mesh_motion_v<cw::motion::RotatingFrame>);
 static_assert(!cw::motion::is_mesh_motion_v<int>);
 
 // The grid follows the CG: its ground velocity is the body-axis (U, V) turned by ψ, and the
@@ -24,6 +25,28 @@ TEST(MeshMotion, MovingBodyFollowsTheCentreOfGravity) {
   EXPECT_NEAR(std::hypot(f.Vx, f.Vy), std::hypot(25.0, 1.2), 1e-12);  // a rotation keeps the speed
   EXPECT_EQ(f.body_yaw, 0.3);
   EXPECT_EQ(f.body_yaw_rate, 0.05);
+  EXPECT_EQ(f.frame_yaw, 0.0);  // the grid axes stay parallel to the ground's
+  EXPECT_EQ(f.frame_yaw_rate, 0.0);
+}
+
+// The grid follows the CG and turns with the truck: the same origin and ground velocity as
+// MovingBody, the yaw moved from the body to the frame.
+TEST(MeshMotion, RotatingFrameTurnsTheGridWithTheBody) {
+  const cw::BodyKinematics k{1.5, 40.0, -0.7, 0.3, 25.0, 1.2, 0.05};
+  const cw::motion::FrameKinematics f = cw::motion::RotatingFrame{}.frame(k);
+  const cw::motion::FrameKinematics m = cw::motion::MovingBody{}.frame(k);
+  EXPECT_EQ(f.X, m.X);
+  EXPECT_EQ(f.Y, m.Y);
+  EXPECT_EQ(f.Vx, m.Vx);
+  EXPECT_EQ(f.Vy, m.Vy);
+  EXPECT_EQ(f.frame_yaw, 0.3);
+  EXPECT_EQ(f.frame_yaw_rate, 0.05);
+  EXPECT_EQ(f.body_yaw, 0.0);  // the body is fixed in the grid
+  EXPECT_EQ(f.body_yaw_rate, 0.0);
+  // In frame axes the CG moves at the body-axis (U, V).
+  const double c = std::cos(f.frame_yaw), s = std::sin(f.frame_yaw);
+  EXPECT_NEAR(c * f.Vx + s * f.Vy, 25.0, 1e-12);
+  EXPECT_NEAR(-s * f.Vx + c * f.Vy, 1.2, 1e-12);
 }
 
 // One-way: whatever the vehicle does, the flow sees it straight on the track at U_0.
@@ -36,6 +59,8 @@ TEST(MeshMotion, FixedAttitudeIgnoresTheVehiclesMotion) {
   EXPECT_EQ(f.Vy, 0.0);
   EXPECT_EQ(f.body_yaw, 0.0);
   EXPECT_EQ(f.body_yaw_rate, 0.0);
+  EXPECT_EQ(f.frame_yaw, 0.0);
+  EXPECT_EQ(f.frame_yaw_rate, 0.0);
   EXPECT_THROW(cw::motion::FixedAttitude(0.0, -1.0), cw::Error);
 }
 } // namespace

@@ -8,13 +8,17 @@
 ///     over the ground and how it moves, and the body's yaw and yaw rate inside the grid,
 ///     when the vehicle's centre of gravity has the kinematics `k`;
 ///   - `static constexpr const char* name`.
-/// The grid's axes stay parallel to the ground's (X along the track, Y left, Z up) for the
-/// members here; its origin is the point the frame follows. The flow sees the frame's
-/// acceleration as the uniform inertial force f_r = −a (paper eq 2), which the provider
-/// (aero/les.hpp) forms from successive frame velocities, and the still air as moving at
-/// −(Vx, Vy) (flow/boundary/gust_inflow.hpp).
+/// The grid's origin is the point the frame follows; its axes are the ground's (X along the
+/// track, Y left, Z up) turned about z by `frame_yaw` ψ_f, which turns at `frame_yaw_rate`
+/// Ω (both 0 for FixedAttitude and MovingBody, whose axes stay parallel to the ground's).
+/// (X, Y) and (Vx, Vy) are always in ground axes. The flow sees the frame's motion as the
+/// inertial terms −a_O − 2Ω×u − Ω×(Ω×x) − Ω̇×x in frame axes, x from the grid origin
+/// (paper eq 2 for the translation; flow::LesSolver::set_body_force, set_frame_rotation),
+/// which the provider (aero/les.hpp) forms from successive frames, and the still air as
+/// moving at R(ψ_f)ᵀ(−(Vx, Vy)) − Ω ẑ × x (flow/boundary/gust_inflow.hpp).
 ///
-/// Members: `FixedAttitude` (fixed_attitude.hpp), `MovingBody` (moving_body.hpp).
+/// Members: `FixedAttitude` (fixed_attitude.hpp), `MovingBody` (moving_body.hpp),
+/// `RotatingFrame` (rotating_frame.hpp).
 
 #include <type_traits>
 #include <utility>
@@ -31,6 +35,8 @@ struct FrameKinematics {
   double Vy = 0.0;        ///< along Y [m/s]
   double body_yaw = 0.0;  ///< the body's yaw in the grid, about z [rad], + anticlockwise from above
   double body_yaw_rate = 0.0;  ///< its rate [rad/s]
+  double frame_yaw = 0.0;      ///< ψ_f: the grid axes' yaw over the ground, about z [rad], + anticlockwise from above
+  double frame_yaw_rate = 0.0; ///< Ω = dψ_f/dt [rad/s]
 };
 
 namespace detail {
