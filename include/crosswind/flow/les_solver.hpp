@@ -7,8 +7,14 @@
 /// One step from u^n, p^n to u^{n+1}, p^{n+1} (dt_old: the previous step):
 ///   1. ghosts of u, v, w at t^n (periodic halo, then the boundary conditions of
 ///      boundary/boundary_conditions.hpp), of p; ν_t from the SGS policy, its ghosts;
-///   2. R^n = −C(u^n) + D(u^n) + f, with C the convective term (convective_term.hpp), D the
-///      viscous term (diffusion.hpp) and f a uniform body force (the hook for a moving frame);
+///   2. R^n = −C(u^n) + D(u^n) + f + F(u^n), with C the convective term (convective_term.hpp),
+///      D the viscous term (diffusion.hpp), f a uniform body force (the hook for a moving
+///      frame) and F the inertial terms of a grid frame turning about the z axis through the
+///      grid origin at the rate Ω (set_frame_rotation; skipped entirely while Ω = Ω̇ = 0):
+///        F = −2Ω ẑ × u − Ω ẑ × (Ω ẑ × x) − Ω̇ ẑ × x,
+///      i.e. F_u = 2Ω v̄ + Ω² x + Ω̇ y at the u faces and F_v = −2Ω ū + Ω² y − Ω̇ x at the v
+///      faces (v̄, ū: the mean of the four nearest points of the other component; x, y the
+///      face's coordinates); part of R^n, so AB2 extrapolates them like the other terms;
 ///   3. outflow faces: the convective update of their normal velocity, from u^n;
 ///   4. predictor with variable-step AB2 and the old pressure gradient, on every face that
 ///      is not a non-periodic boundary face:
@@ -76,6 +82,8 @@ struct NoForcing {
 struct LesParams {
   double nu = 0.0;                                 ///< molecular kinematic viscosity [m²/s] (>= 0)
   std::array<double, 3> body_force{0.0, 0.0, 0.0};  ///< uniform acceleration f [m/s²]
+  double frame_rotation = 0.0;       ///< Ω: the grid frame's rotation rate about z through the origin [rad/s]
+  double frame_rotation_rate = 0.0;  ///< Ω̇ [rad/s²]
   poisson::SolverParams poisson{};                 ///< of the pressure solve
   bool warm_start = true;  ///< start each pressure solve from the previous increment (scaled by (dt/dt_old)²)
 };
@@ -169,6 +177,15 @@ public:
   long steps() const { return steps_; }
   /// Sets the uniform body force f (e.g. the frame acceleration of a moving frame).
   void set_body_force(const std::array<double, 3>& f) { params_.body_force = f; }
+  /// Sets the rotation of the grid frame about the z axis through the grid origin: its rate
+  /// Ω [rad/s] and Ω̇ [rad/s²] (a rotating mesh-motion frame; the velocity is then relative
+  /// to the frame, in its axes). Ω = Ω̇ = 0 (the default) skips the terms altogether.
+  void set_frame_rotation(double omega, double omega_dot) {
+    CROSSWIND_REQUIRE(std::isfinite(omega) && std::isfinite(omega_dot),
+                      "les: the frame rotation must be finite, got {} rad/s and {} rad/s^2", omega, omega_dot);
+    params_.frame_rotation = omega;
+    params_.frame_rotation_rate = omega_dot;
+  }
   const boundary_type& boundary() const { return bc_; }
   /// Replaces the inflow of the Dirichlet faces (from the next ghost fill on).
   void set_inflow(const Inflow& inflow) { bc_.set_inflow(inflow); }
@@ -235,6 +252,10 @@ public:
     // 2. R^n = -C + D + f (C into rhs_now_, D into visc_)
     convective_term(exec, grid_, scheme_, f.u, f.v, f.w, rhs_now_[0], rhs_now_[1], rhs_now_[2]);
     viscous_term(exec, grid_, params_.nu, f.nu_t, f.u, f.v, f.w, visc_[0], visc_[1], visc_[2]);
+    if (params_.frame_rotation != 0.0 || params_.frame_rotation_rate != 0.0) {
+      frame_terms<0>(exec);  // both from u^n, before the predictor overwrites it
+      frame_terms<1>(exec);
+    }
     // 3. outflow faces, from u^n
     bc_.advance_outflow(exec, f.u, f.v, f.w, dt);
     // 4. AB2 predictor (forward Euler on the first step)
@@ -335,15 +356,48 @@ public:
     bc_.fill_cell_ghosts(exec, q);
   }
 
-  template <int C, class Exec>
-  void predictor(const Exec& exec, const field_type& q, double dt_in, double a_in, double b_in) {
-    const Scalar dt = static_cast<Scalar>(dt_in), a = static_cast<Scalar>(a_in), b = static_cast<Scalar>(b_in);
+  /// The faces of component C the predictor updates.
+  template <int C>
+  crosswind::detail::CellBox predicted_faces() const {
     const int g = grid_.ghosts();
     int lo[3] = {g, g, g}, hi[3] = {g + grid_.cells(0), g + grid_.cells(1), g + grid_.cells(2)};
     if (grid_.periodic(C))
       hi[C] += 1;  // face n, the image of face 0
     else
       lo[C] += 1;  // faces 1 … n−1: the boundary faces get their condition afterwards
+    return crosswind::detail::CellBox{{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
+  }
+
+  /// The rotating frame's terms F_C (C = 0, 1) of u^n, subtracted from the convective term
+  /// in rhs_now_[C] (which holds C, entering R as −C).
+  template <int C, class Exec>
+  void frame_terms(const Exec& exec) {
+    static_assert(C == 0 || C == 1, "the frame turns about z: no term in w");
+    const Scalar two_omega = static_cast<Scalar>(2.0 * params_.frame_rotation);
+    const Scalar omega2 = static_cast<Scalar>(params_.frame_rotation * params_.frame_rotation);
+    const Scalar omega_dot = static_cast<Scalar>(params_.frame_rotation_rate);
+    const auto R = rhs_now_[C];
+    const auto other = C == 0 ? fields_.v : fields_.u;
+    // The face's own coordinate along C is a node, the other one a cell centre.
+    const auto xs = C == 0 ? grid_.nodes(0) : grid_.centres(0);
+    const auto ys = C == 0 ? grid_.centres(1) : grid_.nodes(1);
+    static const char* labels[2] = {"crosswind::flow::LesSolver::frame_terms_u", "crosswind::flow::LesSolver::frame_terms_v"};
+    crosswind::detail::for_each_cell(
+        labels[C], exec, predicted_faces<C>(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
+          const Scalar x = static_cast<Scalar>(xs(i)), y = static_cast<Scalar>(ys(j));
+          if (C == 0) {  // v̄ from the v faces j, j+1 of cells i−1, i
+            const Scalar vbar = Scalar(0.25) * (other(i - 1, j, k) + other(i, j, k) + other(i - 1, j + 1, k) + other(i, j + 1, k));
+            R(i, j, k) -= two_omega * vbar + omega2 * x + omega_dot * y;
+          } else {  // ū from the u faces i, i+1 of cells j−1, j
+            const Scalar ubar = Scalar(0.25) * (other(i, j - 1, k) + other(i + 1, j - 1, k) + other(i, j, k) + other(i + 1, j, k));
+            R(i, j, k) -= -two_omega * ubar + omega2 * y - omega_dot * x;
+          }
+        });
+  }
+
+  template <int C, class Exec>
+  void predictor(const Exec& exec, const field_type& q, double dt_in, double a_in, double b_in) {
+    const Scalar dt = static_cast<Scalar>(dt_in), a = static_cast<Scalar>(a_in), b = static_cast<Scalar>(b_in);
     const auto R = rhs_now_[C], Rold = rhs_old_[C], Dv = visc_[C];
     const auto p = fields_.p;
     const auto xc = grid_.centres(C);
@@ -351,8 +405,7 @@ public:
     static const char* labels[3] = {"crosswind::flow::LesSolver::predictor_u", "crosswind::flow::LesSolver::predictor_v",
                                     "crosswind::flow::LesSolver::predictor_w"};
     crosswind::detail::for_each_cell(
-        labels[C], exec, crosswind::detail::CellBox{{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}},
-        KOKKOS_LAMBDA(const int i, const int j, const int k) {
+        labels[C], exec, predicted_faces<C>(), KOKKOS_LAMBDA(const int i, const int j, const int k) {
           const int s = C == 0 ? i : (C == 1 ? j : k);
           const int im = C == 0 ? i - 1 : i, jm = C == 1 ? j - 1 : j, km = C == 2 ? k - 1 : k;
           const Scalar grad_p = (p(i, j, k) - p(im, jm, km)) / static_cast<Scalar>(xc(s) - xc(s - 1));
