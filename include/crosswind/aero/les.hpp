@@ -7,13 +7,21 @@
 /// advances):
 ///   1. the mesh-motion policy turns the vehicle's kinematics at t into the grid frame's
 ///      position and velocity over the ground and the body's yaw in the grid (motion/);
-///   2. the flow gets the frame's inertial force f_r = −a, a = (V_f(t) − V_f(t − Δt)) / Δt
-///      (paper eq 2), and the gust inflow of that frame (flow/boundary/gust_inflow.hpp);
-///   3. the body is placed at its pose at t + Δt, ψ + r Δt (the forcing acts on the velocity
-///      of t + Δt), with its rigid velocity r ẑ × (x − x_CG); the SGS wall distance follows it;
+///   2. the flow gets the frame's inertial force f_r = −a (paper eq 2), the origin's
+///      acceleration in frame axes, and for a turning frame (RotatingFrame) its rotation
+///      Ω(t) and Ω̇ = (Ω(t) − Ω(t − Δt)) / Δt (flow::LesSolver::set_frame_rotation); and the
+///      gust inflow of that frame (flow/boundary/gust_inflow.hpp). With W = R(ψ_f)ᵀ V_f the
+///      frame's velocity in its own axes, a = dW/dt + Ω ẑ × W, discretely
+///        a = (W(t) − W(t − Δt)) / Δt + Ω̄ ẑ × W̄,  Ω̄, W̄ the means of the two instants,
+///      exact for a vehicle turning steadily (constant U, V, r: a = r ẑ × (U, V), the
+///      centripetal acceleration), so the still air seen from it is a discrete steady state;
+///      for a frame that does not turn (ψ_f = 0) it is (V_f(t) − V_f(t − Δt)) / Δt to the bit;
+///   3. the body is placed at its pose at t + Δt, ψ_b + r_b Δt (the forcing acts on the velocity
+///      of t + Δt), with its rigid velocity r_b ẑ × (x − x_CG); the SGS wall distance follows
+///      it (ψ_b = r_b = 0 in the rotating frame: the body and its wall distance stay put);
 ///   4. one flow step of Δt with the immersed-body forcing (ibm/direct_forcing.hpp);
-///   5. the loads of the momentum balance, in the grid's (ground) axes, become the body-axis
-///      side force and the yaw moment about the CG: Fw = −F_x sin ψ_b + F_y cos ψ_b, Mw = M_z;
+///   5. the loads of the momentum balance, in the grid's axes, become the body-axis side
+///      force and the yaw moment about the CG: Fw = −F_x sin ψ_b + F_y cos ψ_b, Mw = M_z;
 ///   6. the vehicle gets them through a first-order low-pass filter of time constant τ_f
 ///      (`load_filter`; 0: none), y ← y + Δt/(τ_f + Δt) (x − y). Why: when the body yaws,
 ///      velocity points change class (fluid → interface) and their forced value jumps, which
@@ -186,16 +194,46 @@ private:
       in.t_origin = flow.time();
       in.Vx = f.Vx;
       in.Vy = f.Vy;
+      in.frame_yaw = f.frame_yaw;
+      in.frame_yaw_rate = f.frame_yaw_rate;
       in.frozen = frozen;
       in.smoothing = params.gust_smoothing;
       return in;
     }
 
-    /// Still air seen from the initial frame, then the spin-up.
+    /// The frame's velocity in its own axes, R(ψ_f)ᵀ (Vx, Vy).
+    static std::array<double, 2> own_axes_velocity(const motion::FrameKinematics& f) {
+      if (f.frame_yaw == 0.0) return {f.Vx, f.Vy};
+      const double c = std::cos(f.frame_yaw), s = std::sin(f.frame_yaw);
+      return {c * f.Vx + s * f.Vy, -s * f.Vx + c * f.Vy};
+    }
+
+    /// The inertial force of the frame moving from `prev` to `next` over dt, in next's axes
+    /// (step 2 above); prev = next: that of a steady turn.
+    static std::array<double, 3> inertial_force(const motion::FrameKinematics& prev, const motion::FrameKinematics& next,
+                                                double dt) {
+      const std::array<double, 2> w0 = own_axes_velocity(prev), w1 = own_axes_velocity(next);
+      std::array<double, 3> f{-(w1[0] - w0[0]) / dt, -(w1[1] - w0[1]) / dt, 0.0};
+      const double omega = 0.5 * (prev.frame_yaw_rate + next.frame_yaw_rate);
+      if (omega != 0.0) {  // − Ω̄ ẑ × W̄, ẑ × W = (−W_y, W_x)
+        f[0] += omega * 0.5 * (w0[1] + w1[1]);
+        f[1] -= omega * 0.5 * (w0[0] + w1[0]);
+      }
+      return f;
+    }
+
+    /// The frame's inertial terms for the flow step that starts at `next`.
+    void set_frame_terms(const motion::FrameKinematics& prev, const motion::FrameKinematics& next) {
+      flow.set_body_force(inertial_force(prev, next, params.dt));
+      flow.set_frame_rotation(next.frame_yaw_rate, (next.frame_yaw_rate - prev.frame_yaw_rate) / params.dt);
+    }
+
+    /// Still air seen from the initial frame, then the spin-up (in the initial frame's steady motion).
     void start() {
       BodyKinematics k0 = initial;
       k0.t = 0.0;
       frame = motion.frame(k0);
+      set_frame_terms(frame, frame);
       const flow::GustInflow in = inflow(frame, true);
       flow.set_inflow(in);
       flow.set_velocity([in](double x, double y, double z) { return in.velocity(0, 0, in.t_origin, x, y, z); },
@@ -211,8 +249,7 @@ private:
                         "les: the vehicle is at t = {} s but the flow at t = {} s; the coupling step must be {} = {} s",
                         t, flow.time() - offset, params.dt_key, params.dt);
       const motion::FrameKinematics next = motion.frame(k);
-      const std::array<double, 3> f_r{-(next.Vx - frame.Vx) / params.dt, -(next.Vy - frame.Vy) / params.dt, 0.0};
-      flow.set_body_force(f_r);
+      set_frame_terms(frame, next);
       frame = next;
       step(frame, false);
       const ibm::BodyLoads& l = forcing.loads();
