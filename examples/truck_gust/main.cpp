@@ -298,7 +298,9 @@ int main(int argc, char** argv) {
       // A variant that fails while it runs (the LES's CFL guard, a non-finite state) keeps
       // what it wrote; the others still run, and the exit code says that one failed.
       try {
-        if (variant == "coupled")
+        if (variant == "coupled" && k.les.mesh_motion == "rotating_frame")
+          s = run_les(k, cw::motion::RotatingFrame{}, variant, o, csv);
+        else if (variant == "coupled")
           s = run_les(k, cw::motion::MovingBody{}, variant, o, csv);
         else if (variant == "one-way")
           s = run_les(k, cw::motion::FixedAttitude(k.initial.X, k.initial.U), variant, o, csv);

@@ -31,6 +31,9 @@ TEST(TruckGustCase, ReadingsAreSelectable) {
   const auto k = read_truck_gust_case(c);
   EXPECT_DOUBLE_EQ(k.driver.gain, 3900.0);
   EXPECT_DOUBLE_EQ(k.aero.x_moment_ref, k.vehicle.l_front - 0.5 * k.vehicle.wheelbase());
+  EXPECT_EQ(k.les.mesh_motion, "moving_body");  // the default
+  c.set("les.mesh_motion=rotating_frame");
+  EXPECT_EQ(read_truck_gust_case(c).les.mesh_motion, "rotating_frame");
 }
 
 TEST(TruckGustCase, BadValuesNameTheirKey) {
@@ -45,4 +48,7 @@ TEST(TruckGustCase, BadValuesNameTheirKey) {
   EXPECT_NE(message("gust.width=0").find("gust.width"), std::string::npos);
   EXPECT_NE(message("run.output_interval=0.01234").find("run.output_interval"), std::string::npos);
   EXPECT_NE(message("aero.strip.slices=0").find("aero.strip.slices"), std::string::npos);
+  const std::string motion = message("les.mesh_motion=ale");
+  EXPECT_NE(motion.find("les.mesh_motion"), std::string::npos);
+  EXPECT_NE(motion.find("rotating_frame"), std::string::npos);  // names the allowed values
 }

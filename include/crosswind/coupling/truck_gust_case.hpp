@@ -67,6 +67,10 @@ struct LesSpec {
   double upwind_share = 0.05; ///< upwind share of the central scheme away from the inlet (paper: 0.05)
   double third_order_gap = 1.0;  ///< third-order upwind from this far ahead of the nose to the inlet [m]
   double max_yaw_deg = 15.0;  ///< the forcing region covers the body turned by up to this [deg]
+  /// How the coupled variant's grid follows the truck: "moving_body" (the grid translates
+  /// with the CG, the body yaws in it; motion/moving_body.hpp) or "rotating_frame" (the
+  /// grid turns with the truck too; motion/rotating_frame.hpp). The one-way variant's is fixed.
+  std::string mesh_motion = "moving_body";
   std::vector<double> snapshots{1.8, 2.4, 3.3, 4.5, 6.3};  ///< VTK, surface Cp and slice times [s] (paper Figs 8, 9)
   double slice_height = 0.5;  ///< height of the slice images, as a fraction of body.height
 };
@@ -230,6 +234,8 @@ inline std::vector<Field> fields(TruckGustCase& k) {
       {"les.upwind_share", &l.upwind_share, "upwind share of the central scheme (paper: 0.05)"},
       {"les.third_order_gap", &l.third_order_gap, "third-order upwind from this far ahead of the nose to the inlet [m]"},
       {"les.max_yaw_deg", &l.max_yaw_deg, "the forcing region covers the body turned by up to this [deg]"},
+      {"les.mesh_motion", &l.mesh_motion, "coupled variant: \"moving_body\" (body yaws in the grid) | \"rotating_frame\" "
+                                          "(grid turns with the truck)"},
       {"les.snapshots", &l.snapshots, "times of the VTK, surface Cp and slice outputs [s] (paper Figs 8, 9)"},
       {"les.slice_height", &l.slice_height, "height of the slices, fraction of body.height"},
   };
@@ -332,6 +338,8 @@ inline void validate_les(const TruckGustCase& k) {
                     "les.third_order_gap must lie in [0, les.upstream = {} m), got {} m", l.upstream, l.third_order_gap);
   CROSSWIND_REQUIRE(l.max_yaw_deg > 0.0 && l.max_yaw_deg < 90.0, "les.max_yaw_deg must lie in (0, 90), got {}",
                     l.max_yaw_deg);
+  CROSSWIND_REQUIRE(l.mesh_motion == "moving_body" || l.mesh_motion == "rotating_frame",
+                    "les.mesh_motion must be \"moving_body\" or \"rotating_frame\", got \"{}\"", l.mesh_motion);
   CROSSWIND_REQUIRE(l.slice_height > 0.0 && l.slice_height < 1.0, "les.slice_height must lie in (0, 1), got {}",
                     l.slice_height);
   for (std::size_t i = 0; i < l.snapshots.size(); ++i)
