@@ -43,3 +43,7 @@ add_test(NAME verification.truck_gust_coupled_dt_convergence
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_dt_convergence.py" "$<TARGET_FILE:truck_gust>"
                  "${CMAKE_CURRENT_BINARY_DIR}/dt-convergence")
 set_tests_properties(verification.truck_gust_coupled_dt_convergence PROPERTIES LABELS verification TIMEOUT 600)
+# The coupled variant in the rotating frame (les.mesh_motion) on the smoke grid.
+add_test(NAME smoke.truck_gust_les_rotating_frame
+         COMMAND truck_gust --preset smoke --variants coupled --quiet --set les.mesh_motion=rotating_frame --out "${CMAKE_CURRENT_BINARY_DIR}/smoke-rotating")
+set_tests_properties(smoke.truck_gust_les_rotating_frame PROPERTIES LABELS smoke TIMEOUT 300)

@@ -1,6 +1,8 @@
 // The LES aero-force provider (aero/les.hpp) with its mesh-motion policies (motion/) and
 // the gust inflow (flow/boundary/gust_inflow.hpp), on small boxes.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -155,6 +157,152 @@ TEST(LesProvider, GustFrontReachesAProbeWhenDistanceOverSpeedSays) {
               expected, 2.0 * h / U);
   cw::test::report("les_gust_front_arrival_s", crossing);
   EXPECT_NEAR(crossing, expected, 2.0 * h / U);
+}
+
+// The loads of one run: every step's filtered Fw, Mw.
+struct LoadHistory {
+  std::vector<double> t, Fw, Mw;
+  // Mean of Fw (which = 0) or Mw over t in [a, b).
+  double mean(int which, double a, double b) const {
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] >= a && t[i] < b) {
+        sum += which == 0 ? Fw[i] : Mw[i];
+        ++n;
+      }
+    return sum / n;
+  }
+};
+
+// A block driving at constant body-axis (U, V) and yaw rate r from ψ_0: on a circle,
+// ψ = ψ_0 + r t, ground velocity R(ψ)(U, V).
+template <class Motion>
+LoadHistory yawing_block_loads(double U, double V, double r, double psi0, int steps, int refine = 1) {
+  using Scheme = cw::flow::convection::Upwind1;
+  const Grid grid = box_grid(32 * refine, 16 * refine, 8 * refine, 4.0, 2.0, 3.0, Scheme::stencil_half_width);
+  const double dt = 0.004 / refine;
+  steps *= refine;
+  cw::flow::LesParams lp;
+  lp.nu = 1e-3;
+  cw::aero::LesCouplingParams cp;
+  cp.dt = dt;
+  cp.centre_of_gravity = {0.0, 0.0, 1.0};
+  cp.load_filter = 0.02;
+  using Flow = cw::flow::LesSolver<Scheme, cw::flow::sgs::NoModel, cw::flow::GustInflow>;
+  cw::wind::CrosswindBandParams quiet;
+  quiet.peak_speed = 0.0;
+  auto at = [&](double t) {
+    const double psi = psi0 + r * t;
+    cw::BodyKinematics k{t, 0.0, 0.0, psi, U, V, r};
+    if (r != 0.0) {
+      k.X = (U * (std::sin(psi) - std::sin(psi0)) + V * (std::cos(psi) - std::cos(psi0))) / r;
+      k.Y = (-U * (std::cos(psi) - std::cos(psi0)) + V * (std::sin(psi) - std::sin(psi0))) / r;
+    } else {
+      k.X = (U * std::cos(psi0) - V * std::sin(psi0)) * t;
+      k.Y = (U * std::sin(psi0) + V * std::cos(psi0)) * t;
+    }
+    return k;
+  };
+  cw::aero::Les<Flow, Motion, cw::body::Box> les(Flow(grid, gust_boundary(), lp), block(), Motion{},
+                                                 cw::wind::CrosswindBand(quiet), cp, at(0.0));
+  LoadHistory h;
+  for (int n = 0; n < steps; ++n) {
+    const cw::BodyKinematics k = at(n * dt);
+    les.synchronize(k.t, k);
+    const cw::AeroLoads a = les.evaluate(k);
+    h.t.push_back(k.t + dt + 1e-9);  // the flow time of the loads, nudged off the window edges
+    h.Fw.push_back(a.Fw);
+    h.Mw.push_back(a.Mw);
+  }
+  return h;
+}
+
+// The four runs of the comparison below, on a grid `refine` times finer (and dt that much smaller).
+struct YawingComparison {
+  LoadHistory moving, rotating, aligned, turned;
+  double psi_end;
+};
+
+YawingComparison yawing_comparison(int refine) {
+  const double U = 10.0, beta = 5.0 * cw::math::pi / 180.0, V = U * std::tan(beta), r = 0.1;
+  const int steps = 200;  // 0.8 s
+  YawingComparison c;
+  c.psi_end = r * steps * 0.004;
+  c.moving = yawing_block_loads<cw::motion::MovingBody>(U, V, r, 0.0, steps, refine);
+  c.rotating = yawing_block_loads<cw::motion::RotatingFrame>(U, V, r, 0.0, steps, refine);
+  c.aligned = yawing_block_loads<cw::motion::MovingBody>(U, V, 0.0, 0.0, steps, refine);
+  c.turned = yawing_block_loads<cw::motion::MovingBody>(U, V, 0.0, c.psi_end, steps, refine);
+  return c;
+}
+
+// Issue 5: RotatingFrame and MovingBody agree for a slowly yawing body. The block (3 × 1.2
+// × 1.2 m) drives on a circle at U = 10 m/s with a sideslip β = 5° (V = U tan β) and
+// r = 0.1 rad/s, so ψ reaches ψ_end = 4.6° in 0.8 s; physically the flow around it is the
+// same in both frames (a steady turn), so both must give the same Fw, Mw.
+// The two discretize different things: MovingBody turns the body's staircase in a fixed
+// grid (and the stream with it), RotatingFrame keeps it aligned and adds the frame's
+// inertial terms. What turning the staircase costs on this grid (h = 0.25 m) is measured
+// here: the same block driving straight at the same β, once aligned with the grid
+// ("aligned", = RotatingFrame without turn) and once turned by ψ_end in it ("turned"),
+// physically identical. It is large: |turned − aligned| reaches 34 N of Fw ≈ −74 N (the
+// side force at 5° is a small difference of the drag's direction), 6 N m of Mw ≈ −50 N m.
+//  (A) The histories (means over 0.2 s windows after the start): |MB − RF| ≤ that measured
+//      orientation error + 15 % of the load scale (MovingBody's class-switch transients as
+//      the body yaws, and the turn's own effect, 7–15 % of the loads, resolved differently
+//      — moving body surface against frame terms).
+//  (B) The turn's effect on the loads, which is what the frame terms add: at the end
+//      (ψ ≈ ψ_end), MB − turned against RF − aligned, each against its own straight run at
+//      the same staircase, so the orientation error cancels: within 5 % of the load scale
+//      (the turn's effect is 7–15 % of the loads; its two discretizations differ at O(h / width)).
+// The refinement study (`--gtest_also_run_disabled_tests --gtest_filter=*RotatingVsMoving*`)
+// shows both differences shrink with h (docs/validation.md).
+TEST(LesProvider, RotatingFrameAndMovingBodyAgreeForASlowlyYawingBody) {
+  const YawingComparison r = yawing_comparison(1);
+  const double windows[][2] = {{0.2, 0.4}, {0.4, 0.6}, {0.6, 0.8}};
+  for (int c = 0; c < 2; ++c) {
+    const char* name = c == 0 ? "Fw [N]" : "Mw [N m]";
+    double scale = 0.0, orient = 0.0;
+    for (const auto& w : windows) {
+      scale = std::max(scale, std::abs(r.aligned.mean(c, w[0], w[1])));
+      orient = std::max(orient, std::abs(r.turned.mean(c, w[0], w[1]) - r.aligned.mean(c, w[0], w[1])));
+    }
+    ASSERT_GT(scale, 10.0) << name;  // the sideslip gives loads
+    for (const auto& w : windows) {
+      const double m = r.moving.mean(c, w[0], w[1]), q = r.rotating.mean(c, w[0], w[1]);
+      const double tol = orient + 0.15 * scale;
+      std::printf("[les] %s over [%.1f, %.1f) s: moving body %.4g, rotating frame %.4g (straight: aligned %.4g, turned "
+                  "%.4g); |MB - RF| %.3g, tolerance %.3g\n",
+                  name, w[0], w[1], m, q, r.aligned.mean(c, w[0], w[1]), r.turned.mean(c, w[0], w[1]), std::abs(m - q), tol);
+      EXPECT_NEAR(m, q, tol) << name << " over [" << w[0] << ", " << w[1] << ") s";
+    }
+    const double a = 0.7, b = 0.8;  // ψ from 0.875 ψ_end to ψ_end
+    const double turn_mb = r.moving.mean(c, a, b) - r.turned.mean(c, a, b);
+    const double turn_rf = r.rotating.mean(c, a, b) - r.aligned.mean(c, a, b);
+    std::printf("[les] %s, the turn's effect over [%.1f, %.1f) s: moving body %.3g, rotating frame %.3g; difference %.3g "
+                "(%.2f %% of %.3g), tolerance 5 %%\n",
+                name, a, b, turn_mb, turn_rf, std::abs(turn_mb - turn_rf), 100.0 * std::abs(turn_mb - turn_rf) / scale, scale);
+    EXPECT_NEAR(turn_mb, turn_rf, 0.05 * scale) << name;
+    cw::test::report(c == 0 ? "les_rotating_vs_moving_turn_effect_Fw_rel" : "les_rotating_vs_moving_turn_effect_Mw_rel",
+                     std::abs(turn_mb - turn_rf) / scale);
+  }
+}
+
+// The comparison above on its grid and on one twice as fine (about 80 s): the differences
+// that come from the staircase shrink with h.
+TEST(LesProvider, DISABLED_RotatingVsMovingStudy) {
+  for (const int refine : {1, 2}) {
+    const YawingComparison r = yawing_comparison(refine);
+    for (int c = 0; c < 2; ++c)
+      for (const double a : {0.2, 0.4, 0.6, 0.7}) {
+        const double b = a < 0.65 ? a + 0.2 : 0.8;
+        const double m = r.moving.mean(c, a, b), q = r.rotating.mean(c, a, b), al = r.aligned.mean(c, a, b),
+                     tu = r.turned.mean(c, a, b);
+        std::printf("refine %d %s [%.1f, %.1f): MB %.4g RF %.4g aligned %.4g turned %.4g | MB-RF %.3g, turned-aligned "
+                    "%.3g, turn effect MB %.3g RF %.3g\n",
+                    refine, c == 0 ? "Fw" : "Mw", a, b, m, q, al, tu, m - q, tu - al, m - tu, q - al);
+      }
+  }
 }
 
 } // namespace
