@@ -101,6 +101,51 @@ TEST(LesProvider, MovingBodyDrivingStraightIsTheFixedBodyInAUniformStream) {
   cw::test::report("les_provider_straight_drag", b.force.x);
 }
 
+// RotatingFrame with r = 0: the grid is turned by ψ over the ground but does not turn, the
+// body is aligned with it, and the still air comes at −(U, V) in its axes whatever ψ is —
+// the MovingBody run at ψ = 0 with the same body-axis (U, V). The loads agree to round-off
+// (R(ψ)ᵀ R(ψ) (U, V) = (U, V) to 1e-15, then the same operations).
+TEST(LesProvider, RotatingFrameDrivingStraightAtAnyYawIsTheAlignedBody) {
+  using Scheme = cw::flow::convection::Upwind1;
+  const Grid grid = box_grid(32, 16, 8, 4.0, 2.0, 3.0, Scheme::stencil_half_width);
+  const double U = 10.0, V = 1.0, dt = 0.004, psi = 0.3;
+  cw::flow::LesParams lp;
+  lp.nu = 1e-3;
+  cw::aero::LesCouplingParams cp;
+  cp.dt = dt;
+  cp.centre_of_gravity = {0.0, 0.0, 1.0};
+  using Flow = cw::flow::LesSolver<Scheme, cw::flow::sgs::NoModel, cw::flow::GustInflow>;
+  cw::wind::CrosswindBandParams quiet;
+  quiet.peak_speed = 0.0;
+  const cw::wind::CrosswindBand band(quiet);
+  const cw::BodyKinematics k0{0.0, 0.0, 0.0, psi, U, V, 0.0};
+  cw::aero::Les<Flow, cw::motion::RotatingFrame, cw::body::Box> turned(Flow(grid, gust_boundary(), lp), block(), {}, band,
+                                                                       cp, k0);
+  cw::aero::Les<Flow, cw::motion::MovingBody, cw::body::Box> aligned(Flow(grid, gust_boundary(), lp), block(), {}, band,
+                                                                     cp, cw::BodyKinematics{0.0, 0.0, 0.0, 0.0, U, V, 0.0});
+  const double c = std::cos(psi), s = std::sin(psi);
+  for (int n = 0; n < 40; ++n) {
+    const double t = n * dt;
+    turned.synchronize(t, cw::BodyKinematics{t, (c * U - s * V) * t, (s * U + c * V) * t, psi, U, V, 0.0});
+    aligned.synchronize(t, cw::BodyKinematics{t, U * t, V * t, 0.0, U, V, 0.0});
+  }
+  const auto& a = turned.body_loads();
+  const auto& b = aligned.body_loads();
+  const double scale = std::abs(b.force.x);
+  ASSERT_GT(scale, 1.0);
+  ASSERT_GT(std::abs(b.force.y), 1.0);  // the sideslip gives a side force
+  EXPECT_NEAR(a.force.x, b.force.x, 1e-9 * scale);
+  EXPECT_NEAR(a.force.y, b.force.y, 1e-9 * scale);
+  EXPECT_NEAR(a.moment.z, b.moment.z, 1e-9 * scale);
+  cw::test::report("les_rotating_straight_rel_diff",
+                   std::max({std::abs(a.force.x - b.force.x), std::abs(a.force.y - b.force.y),
+                             std::abs(a.moment.z - b.moment.z)}) / scale);
+  const cw::AeroLoads w = turned.evaluate(cw::BodyKinematics{});
+  EXPECT_DOUBLE_EQ(w.Fw, turned.raw_side_force());  // no filter
+  EXPECT_EQ(turned.raw_side_force(), a.force.y);  // body axes are grid axes
+  EXPECT_EQ(turned.raw_yaw_moment(), a.moment.z);
+}
+
 // The gust front convects into the domain with the flow: the half-amplitude point of the
 // band's edge, fixed at ground X = x_start, reaches a probe at grid x_p when the frame has
 // travelled to X_0 + U t = x_start − x_p, t = (x_start − x_p − X_0)/U. The third-order
