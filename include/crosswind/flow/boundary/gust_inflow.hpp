@@ -19,10 +19,9 @@
 /// this is the translating grid: X = X_o + V_x (t − t_o) + x, u = −V_x, v = w_cw(X) − V_y,
 /// and the code takes that branch, so the translating policies' arithmetic is unchanged.
 /// Only the ground X of a point matters (the band is uniform along Y), so Y_o is not kept.
-/// The band is fixed on the
-/// ground, so in the grid it travels at −V_x: the crosswind enters through the inlet and
-/// the side planes at the instant the truck's frame reaches it, and the flow carries it
-/// downstream (paper, "Computational domain": "the combined velocity profile convects with
+/// The band is fixed on the ground, so in the grid it travels at −V_x: the crosswind enters
+/// through the inlet and the side planes at the instant the truck's frame reaches it, and
+/// the flow carries it downstream (paper, "Computational domain": "the combined velocity profile convects with
 /// the streamwise velocity").
 ///
 /// `smoothing` > 0 averages the band over that length along X around each point (8 points
