@@ -21,7 +21,18 @@
 ///      it (ψ_b = r_b = 0 in the rotating frame: the body and its wall distance stay put);
 ///   4. one flow step of Δt with the immersed-body forcing (ibm/direct_forcing.hpp);
 ///   5. the loads of the momentum balance, in the grid's axes, become the body-axis side
-///      force and the yaw moment about the CG: Fw = −F_x sin ψ_b + F_y cos ψ_b, Mw = M_z;
+///      force and the yaw moment about the CG: Fw = −F_x sin ψ_b + F_y cos ψ_b, Mw = M_z.
+///      In a turning frame they first lose the Euler force on the air held inside the body,
+///      ρ ∫_B −Ω̇ ẑ × x dV (force) and −ρ Ω̇ ∫_B (x² + y²) dV (moment), which the forcing
+///      cancels there and the momentum balance therefore counts: MovingBody's balance has no
+///      such term (its inner air turns with the body, and the change of that air's momentum,
+///      which the balance adds back, cancels it), so without the correction the two
+///      would differ by ρ Ω̇ J_B in Mw (a 12 × 2.5 × 3.3 m box 1.7 m ahead of its centre:
+///      J_B ≈ 1 500 m⁵, 1.8 kN m per rad/s²).
+///      The body-fixed moments are summed once over the cells whose centre is inside.
+///      Both keep the inner air's share of the translation, ρ V_B f_r, and of the turn,
+///      ρ Ω² ∫_B x dV (MovingBody: the momentum flux of its turning inner air); body_loads()
+///      gives the balance's loads as they are;
 ///   6. the vehicle gets them through a first-order low-pass filter of time constant τ_f
 ///      (`load_filter`; 0: none), y ← y + Δt/(τ_f + Δt) (x − y). Why: when the body yaws,
 ///      velocity points change class (fluid → interface) and their forced value jumps, which
@@ -50,6 +61,7 @@
 
 #include <crosswind/aero/aero_contract.hpp>
 #include <crosswind/aero/relative_wind.hpp>
+#include <crosswind/core/detail/cell_loop.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/core/exchange.hpp>
 #include <crosswind/flow/boundary/gust_inflow.hpp>
@@ -59,6 +71,29 @@
 #include <crosswind/wind/crosswind_band.hpp>
 
 namespace crosswind::aero {
+
+namespace detail {
+
+/// The air volume inside a placed body, over the interior cells whose centre it holds:
+/// its first moments ∫ x dV, ∫ y dV and ∫ (x² + y²) dV about the grid's z axis [m⁴, m⁴, m⁵].
+/// Launches three reductions and blocks.
+template <class Exec, class Grid, class Placed>
+std::array<double, 3> inner_air_moments(const Exec& exec, const Grid& grid, const Placed& placed) {
+  const auto xc = grid.centres(0), yc = grid.centres(1), zc = grid.centres(2);
+  const auto w0 = grid.widths(0), w1 = grid.widths(1), w2 = grid.widths(2);
+  const int g = grid.ghosts();
+  const crosswind::detail::CellBox box{{g, g, g}, {g + grid.cells(0), g + grid.cells(1), g + grid.cells(2)}};
+  std::array<double, 3> m{};
+  for (int q = 0; q < 3; ++q)
+    m[q] = crosswind::detail::sum_cells(
+        "crosswind::aero::inner_air_moments", exec, box, KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) {
+          const double x = xc(i), y = yc(j);
+          if (placed.distance(x, y, zc(k)) < 0.0) acc += (q == 0 ? x : (q == 1 ? y : x * x + y * y)) * w0(i) * w1(j) * w2(k);
+        });
+  return m;
+}
+
+} // namespace detail
 
 /// Parameters of the coupling between the flow and the vehicle.
 struct LesCouplingParams {
@@ -145,6 +180,8 @@ private:
     bool filtered = false;
     double wall_yaw = 0.0;
     bool wall_filled = false;
+    std::array<double, 3> inner_air{};  // detail::inner_air_moments of the body (fixed in a rotating frame)
+    bool inner_air_known = false;
     execution_space exec{};
 
     State(Flow f, const Body& body, const Motion& m, const wind::CrosswindBand& b, const LesCouplingParams& p,
@@ -254,8 +291,20 @@ private:
       step(frame, false);
       const ibm::BodyLoads& l = forcing.loads();
       const double yaw = forcing.motion().placement.yaw;
-      raw_Fw = -l.force.x * std::sin(yaw) + l.force.y * std::cos(yaw);
-      raw_Mw = l.moment.z;
+      double Fx = l.force.x, Fy = l.force.y, Mz = l.moment.z;
+      const double omega_dot = flow.params().frame_rotation_rate;
+      if (omega_dot != 0.0) {  // step 5: the turning frame's Euler force on the inner air
+        if (!inner_air_known) {
+          inner_air = detail::inner_air_moments(exec, flow.grid(), forcing.placed());
+          inner_air_known = true;
+        }
+        const double rho = params.density;
+        Fx -= rho * omega_dot * inner_air[1];
+        Fy += rho * omega_dot * inner_air[0];
+        Mz += rho * omega_dot * inner_air[2];
+      }
+      raw_Fw = -Fx * std::sin(yaw) + Fy * std::cos(yaw);
+      raw_Mw = Mz;
       const double a = filtered ? params.dt / (params.load_filter + params.dt) : 1.0;
       Fw += a * (raw_Fw - Fw);
       Mw += a * (raw_Mw - Mw);
