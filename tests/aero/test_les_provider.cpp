@@ -146,6 +146,52 @@ TEST(LesProvider, RotatingFrameDrivingStraightAtAnyYawIsTheAlignedBody) {
   EXPECT_EQ(turned.raw_yaw_moment(), a.moment.z);
 }
 
+// A frame spinning up (r = ṙ t): the loads the vehicle gets lose the Euler force the
+// forcing spends on the air held inside the body, −ρ Ω̇ ∫_B (x² + y²) dV in the yaw moment
+// (aero/les.hpp, step 5), which MovingBody's momentum balance does not count. The block is
+// off the CG by 0.5 m along x, so the side force has its share ρ Ω̇ ∫_B x dV too. Expected:
+// the sums over the cells whose centre is inside the block, to round-off.
+TEST(LesProvider, RotatingFrameLoadsLoseTheInnerAirsEulerForce) {
+  using Scheme = cw::flow::convection::Upwind1;
+  const Grid grid = box_grid(32, 16, 8, 4.0, 2.0, 3.0, Scheme::stencil_half_width);
+  const double U = 10.0, dt = 0.004, r_dot = 2.0, rho = 1.2;
+  cw::flow::LesParams lp;
+  lp.nu = 1e-3;
+  cw::aero::LesCouplingParams cp;
+  cp.density = rho;
+  cp.dt = dt;
+  cp.centre_of_gravity = {-0.5, 0.0, 1.0};  // the block's centre is 0.5 m ahead of the CG
+  using Flow = cw::flow::LesSolver<Scheme, cw::flow::sgs::NoModel, cw::flow::GustInflow>;
+  cw::wind::CrosswindBandParams quiet;
+  quiet.peak_speed = 0.0;
+  cw::aero::Les<Flow, cw::motion::RotatingFrame, cw::body::Box> les(Flow(grid, gust_boundary(), lp), block(), {},
+                                                                    cw::wind::CrosswindBand(quiet), cp,
+                                                                    cw::BodyKinematics{0.0, 0.0, 0.0, 0.0, U, 0.0, 0.0});
+  // The block in the grid: its centre at (0.5, 0) from the CG; the cells whose centre is inside.
+  double Sx = 0.0, Sy = 0.0, J = 0.0;
+  for (int k = 0; k < grid.cells(2); ++k)
+    for (int j = 0; j < grid.cells(1); ++j)
+      for (int i = 0; i < grid.cells(0); ++i) {
+        const double x = grid.axis(0).centre(i), y = grid.axis(1).centre(j), z = grid.axis(2).centre(k);
+        if (block().distance(x + cp.centre_of_gravity.x, y, z) >= 0.0) continue;
+        const double dv = grid.axis(0).width(i) * grid.axis(1).width(j) * grid.axis(2).width(k);
+        Sx += x * dv;
+        Sy += y * dv;
+        J += (x * x + y * y) * dv;
+      }
+  ASSERT_GT(J, 1.0);
+  for (int n = 0; n < 5; ++n) {
+    const double t = n * dt;
+    les.synchronize(t, cw::BodyKinematics{t, U * t, 0.0, 0.5 * r_dot * t * t, U, 0.0, r_dot * t});
+    const double omega_dot = n == 0 ? 0.0 : r_dot;  // the first step's Ω̇ is that of the spin-up, 0
+    const auto& l = les.body_loads();
+    EXPECT_NEAR(les.raw_yaw_moment(), l.moment.z + rho * omega_dot * J, 1e-10 * rho * r_dot * J) << "step " << n;
+    EXPECT_NEAR(les.raw_side_force(), l.force.y + rho * omega_dot * Sx, 1e-10 * rho * r_dot * J) << "step " << n;
+  }
+  std::printf("[les] inner air of the block: S = (%.4g, %.4g) m^4, J = %.4g m^5; Euler correction at 2 rad/s^2: %.3g N m\n",
+              Sx, Sy, J, rho * r_dot * J);
+}
+
 // The gust front convects into the domain with the flow: the half-amplitude point of the
 // band's edge, fixed at ground X = x_start, reaches a probe at grid x_p when the frame has
 // travelled to X_0 + U t = x_start − x_p, t = (x_start − x_p − X_0)/U. The third-order
@@ -223,7 +269,7 @@ struct LoadHistory {
 // A block driving at constant body-axis (U, V) and yaw rate r from ψ_0: on a circle,
 // ψ = ψ_0 + r t, ground velocity R(ψ)(U, V).
 template <class Motion>
-LoadHistory yawing_block_loads(double U, double V, double r, double psi0, int steps, int refine = 1) {
+LoadHistory yawing_block_loads(double U, double V, double r, double psi0, int steps, int refine = 1, double r_dot = 0.0) {
   using Scheme = cw::flow::convection::Upwind1;
   const Grid grid = box_grid(32 * refine, 16 * refine, 8 * refine, 4.0, 2.0, 3.0, Scheme::stencil_half_width);
   const double dt = 0.004 / refine;
@@ -238,6 +284,16 @@ LoadHistory yawing_block_loads(double U, double V, double r, double psi0, int st
   cw::wind::CrosswindBandParams quiet;
   quiet.peak_speed = 0.0;
   auto at = [&](double t) {
+    if (r_dot != 0.0) {  // r = r_dot t: the ground track by the midpoint rule (it only places the quiet band)
+      cw::BodyKinematics k{t, 0.0, 0.0, psi0 + 0.5 * r_dot * t * t, U, V, r_dot * t};
+      const int n = 64;
+      for (int q = 0; q < n; ++q) {
+        const double tm = (q + 0.5) * t / n, p = psi0 + 0.5 * r_dot * tm * tm;
+        k.X += (U * std::cos(p) - V * std::sin(p)) * t / n;
+        k.Y += (U * std::sin(p) + V * std::cos(p)) * t / n;
+      }
+      return k;
+    }
     const double psi = psi0 + r * t;
     cw::BodyKinematics k{t, 0.0, 0.0, psi, U, V, r};
     if (r != 0.0) {
@@ -330,6 +386,46 @@ TEST(LesProvider, RotatingFrameAndMovingBodyAgreeForASlowlyYawingBody) {
     EXPECT_NEAR(turn_mb, turn_rf, 0.05 * scale) << name;
     cw::test::report(c == 0 ? "les_rotating_vs_moving_turn_effect_Fw_rel" : "les_rotating_vs_moving_turn_effect_Mw_rel",
                      std::abs(turn_mb - turn_rf) / scale);
+  }
+}
+
+// Spinning up: r = r_dot t from rest of yaw, β = 5°, to ψ = 4.6° in 0.4 s (r_dot = 1 rad/s²),
+// on the comparison's grid and on one twice as fine.
+TEST(LesProvider, DISABLED_RotatingVsMovingSpinUpStudy) {
+  const double U = 10.0, beta = 5.0 * cw::math::pi / 180.0, V = U * std::tan(beta), r_dot = 1.0;
+  for (const int refine : {1, 2}) {
+    const LoadHistory moving = yawing_block_loads<cw::motion::MovingBody>(U, V, 0.0, 0.0, 100, refine, r_dot);
+    const LoadHistory rotating = yawing_block_loads<cw::motion::RotatingFrame>(U, V, 0.0, 0.0, 100, refine, r_dot);
+    const LoadHistory aligned = yawing_block_loads<cw::motion::MovingBody>(U, V, 0.0, 0.0, 100, refine);
+    const LoadHistory turned = yawing_block_loads<cw::motion::MovingBody>(U, V, 0.0, 0.08, 100, refine);
+    for (int c = 0; c < 2; ++c) {
+      const double a = 0.35, b = 0.401;
+      const double m = moving.mean(c, a, b), q = rotating.mean(c, a, b), al = aligned.mean(c, a, b), tu = turned.mean(c, a, b);
+      std::printf("spin-up refine %d %s [%.2f, %.2f): MB %.4g RF %.4g aligned %.4g turned %.4g | turn effect MB %.3g RF %.3g\n",
+                  refine, c == 0 ? "Fw" : "Mw", a, b, m, q, al, tu, m - tu, q - al);
+    }
+  }
+}
+
+// At higher constant yaw rates, each run ending at ψ = 4.6° (the comparison at r = 0.1
+// rad/s, then 0.2 and 0.4 on both grids): the turn's effect in the last eighth of the run.
+TEST(LesProvider, DISABLED_RotatingVsMovingFastTurnStudy) {
+  const double U = 10.0, beta = 5.0 * cw::math::pi / 180.0, V = U * std::tan(beta);
+  for (const int refine : {1, 2})
+  for (const double r : {0.1, 0.2, 0.4}) {
+    if (refine == 2 && r < 0.15) continue;
+    const int steps = static_cast<int>(std::lround(0.08 / r / 0.004));
+    const LoadHistory moving = yawing_block_loads<cw::motion::MovingBody>(U, V, r, 0.0, steps, refine);
+    const LoadHistory rotating = yawing_block_loads<cw::motion::RotatingFrame>(U, V, r, 0.0, steps, refine);
+    const LoadHistory aligned = yawing_block_loads<cw::motion::MovingBody>(U, V, 0.0, 0.0, steps, refine);
+    const LoadHistory turned = yawing_block_loads<cw::motion::MovingBody>(U, V, 0.0, 0.08, steps, refine);
+    const double T = steps * 0.004;
+    for (int c = 0; c < 2; ++c) {
+      const double a = 0.875 * T, b = T + 0.001;
+      const double m = moving.mean(c, a, b), q = rotating.mean(c, a, b), al = aligned.mean(c, a, b), tu = turned.mean(c, a, b);
+      std::printf("refine %d r %.1f %s [%.3f, %.3f): MB %.4g RF %.4g aligned %.4g turned %.4g | turn effect MB %.3g RF %.3g\n", refine, r,
+                  c == 0 ? "Fw" : "Mw", a, b, m, q, al, tu, m - tu, q - al);
+    }
   }
 }
 
