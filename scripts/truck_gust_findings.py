@@ -71,6 +71,11 @@ def main():
     end = min(c["t"][-1], q["t"][-1])
     rows = []
     rows.append(("CG enters / leaves the gust (coupled)", f"{t_in:.2f} s / {t_out:.2f} s"))
+    for v in ["coupled", "quasi-steady"]:
+        d = runs[v]
+        peak = d["Fw"].max()
+        rise = d["t"][np.nonzero(d["Fw"] >= 0.5 * peak)[0][0]]
+        rows.append((f"{v}: Fw first at half its peak {peak / 1e3:.1f} kN", f"{rise:.2f} s"))
     for v in ["coupled", "one-way", "quasi-steady"]:
         if v not in runs:
             continue
