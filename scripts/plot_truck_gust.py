@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Plots of a truck_gust run, shaped like the paper's figures.
 
-    scripts/plot_truck_gust.py [OUT_DIR]     (default out/truck_gust)
+    scripts/plot_truck_gust.py [OUT_DIR] [--calibrated DIR]     (default out/truck_gust)
 
 Runs with Debian's /usr/bin/python3, where scripts/setup.sh installed python3-matplotlib
 (and with it numpy).
@@ -17,6 +17,11 @@ writes, in OUT_DIR:
   fig11_one_way_vs_quasi_steady_fixed.png  Y and psi, one-way vs quasi-steady-fixed (paper Fig 11)
   fig12_coupled_vs_one_way.png  Y and psi, coupled vs one-way (paper Fig 12)
   fig13_yaw_moment_coupled_vs_one_way.png  Mw, coupled vs one-way (paper Fig 13)
+  fig14_calibrated_vs_coupled.png  with --calibrated DIR: Fw, Mw, Y and psi of the coupled
+                           LES beside DIR's quasi-steady and strip variants, a truck_gust run
+                           with the yaw sweep's coefficients and distribution
+                           (truck_gust out/yaw_sweep/coefficients.toml --out DIR
+                           --variants quasi-steady,strip): the cheap models calibrated by the LES
 A figure whose variants are missing is skipped, with one line saying why.
 """
 import csv
@@ -39,6 +44,8 @@ STYLE = {
     "quasi-steady-fixed": dict(color="tab:blue", lw=1.2, ls="--", label="quasi-steady, fixed attitude"),
     "strip": dict(color="tab:red", lw=1.3, label="strip theory"),
     "replay": dict(color="tab:green", lw=1.2, ls=":", label="replay"),
+    "calibrated quasi-steady": dict(color="tab:purple", lw=1.5, label="quasi-steady, LES-calibrated Cs, Cym"),
+    "calibrated strip": dict(color="tab:orange", lw=1.3, label="strip theory, LES-calibrated"),
 }
 Y_ROW = ("Y", "Y [m]", 1.0)
 PSI_ROW = ("psi", "psi [deg]", 180.0 / math.pi)
@@ -230,8 +237,28 @@ def fig13(runs, out):
     return [png]
 
 
+def fig14(runs, calibrated, out):
+    """The coupled LES beside the quasi-steady and strip models calibrated by the yaw sweep."""
+    png = "fig14_calibrated_vs_coupled.png"
+    sel = pick(runs, ["coupled"], png)
+    if sel is None:
+        return []
+    sel.update(calibrated)
+    stacked(sel, [("Fw", "Fw [kN]", 1e-3), MW_ROW, Y_ROW, PSI_ROW],
+            "Coupled LES vs the models calibrated by the yaw sweep", os.path.join(out, png), xlim=(0, 10))
+    return [png]
+
+
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else "out/truck_gust"
+    args = sys.argv[1:]
+    calibrated_dir = None
+    if "--calibrated" in args:
+        i = args.index("--calibrated")
+        if i + 1 >= len(args):
+            sys.exit("plot_truck_gust: --calibrated needs a directory")
+        calibrated_dir = args[i + 1]
+        del args[i:i + 2]
+    out = args[0] if args else "out/truck_gust"
     runs = {}
     for v in VARIANTS:
         p = os.path.join(out, v + ".csv")
@@ -243,6 +270,15 @@ def main():
     written = []
     for figure in (fig03, fig07, fig08, fig10, fig11, fig12, fig13):
         written += figure(runs, out)
+    if calibrated_dir is not None:
+        calibrated = {}
+        for v in ("quasi-steady", "strip"):
+            p = os.path.join(calibrated_dir, v + ".csv")
+            if os.path.exists(p):
+                calibrated["calibrated " + v] = read(p)
+        if not calibrated:
+            sys.exit(f"plot_truck_gust: no quasi-steady.csv or strip.csv in {calibrated_dir}")
+        written += fig14(runs, calibrated, out)
     print(f"plot_truck_gust: wrote {', '.join(written)} in {out}")
 
 
