@@ -20,6 +20,7 @@
 /// Members: `FixedAttitude` (fixed_attitude.hpp), `MovingBody` (moving_body.hpp),
 /// `RotatingFrame` (rotating_frame.hpp).
 
+#include <cmath>
 #include <type_traits>
 #include <utility>
 
@@ -38,6 +39,18 @@ struct FrameKinematics {
   double frame_yaw = 0.0;      ///< ψ_f: the grid axes' yaw over the ground, about z [rad], + anticlockwise from above
   double frame_yaw_rate = 0.0; ///< Ω = dψ_f/dt [rad/s]
 };
+
+/// The frame whose origin is the vehicle's centre of gravity, moving over the ground at
+/// (Vx, Vy) = R(ψ) (U, V); axes parallel to the ground's until a policy turns them.
+inline FrameKinematics following_cg(const BodyKinematics& k) {
+  const double c = std::cos(k.psi), s = std::sin(k.psi);
+  FrameKinematics f;
+  f.X = k.X;
+  f.Y = k.Y;
+  f.Vx = c * k.U - s * k.V;
+  f.Vy = s * k.U + c * k.V;
+  return f;
+}
 
 namespace detail {
 

@@ -9,8 +9,6 @@
 /// in the grid is then ω × (x − x_CG) with ω = r: its sideslip and drift reach the flow
 /// through the inflow, which is the still air seen from the moving grid.
 
-#include <cmath>
-
 #include <crosswind/motion/motion_contract.hpp>
 
 namespace crosswind::motion {
@@ -20,12 +18,7 @@ struct MovingBody {
   static constexpr const char* name = "moving_body";
 
   FrameKinematics frame(const BodyKinematics& k) const {
-    const double c = std::cos(k.psi), s = std::sin(k.psi);
-    FrameKinematics f;
-    f.X = k.X;
-    f.Y = k.Y;
-    f.Vx = c * k.U - s * k.V;
-    f.Vy = s * k.U + c * k.V;
+    FrameKinematics f = following_cg(k);
     f.body_yaw = k.psi;
     f.body_yaw_rate = k.r;
     return f;

@@ -11,8 +11,6 @@
 /// −a_O; flow::LesSolver::set_frame_rotation), and the inflow of still air seen from a
 /// turning frame, R(ψ)ᵀ(−V) − Ω ẑ × x (flow/boundary/gust_inflow.hpp).
 
-#include <cmath>
-
 #include <crosswind/motion/motion_contract.hpp>
 
 namespace crosswind::motion {
@@ -22,12 +20,7 @@ struct RotatingFrame {
   static constexpr const char* name = "rotating_frame";
 
   FrameKinematics frame(const BodyKinematics& k) const {
-    const double c = std::cos(k.psi), s = std::sin(k.psi);
-    FrameKinematics f;
-    f.X = k.X;
-    f.Y = k.Y;
-    f.Vx = c * k.U - s * k.V;
-    f.Vy = s * k.U + c * k.V;
+    FrameKinematics f = following_cg(k);
     f.frame_yaw = k.psi;
     f.frame_yaw_rate = k.r;
     return f;
