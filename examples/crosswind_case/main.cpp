@@ -16,6 +16,7 @@
 #include <crosswind/coupling/flow_case.hpp>
 #include <crosswind/coupling/flow_run_monitor.hpp>
 
+#include "../common/driver_options.hpp"
 #include "runners.hpp"
 
 namespace cw = crosswind;
@@ -31,43 +32,10 @@ const char* usage =
     "  --quiet          no progress display\n"
     "  the schema and the example cases: docs/cases.md\n";
 
-struct Options {
-  std::string case_file;
-  std::vector<std::string> sets;
-  std::string out;
-  bool print_case = false;
-  bool quiet = false;
-};
+using Options = cw::examples::DriverOptions;
 
 Options parse(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw cw::Error(fmt::format("option {} needs a value\n{}", a, usage));
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      fmt::print("{}", usage);
-      std::exit(0);
-    } else if (a == "--set") {
-      o.sets.push_back(value());
-    } else if (a == "--out") {
-      o.out = value();
-    } else if (a == "--print-case") {
-      o.print_case = true;
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else if (a.rfind("--kokkos-", 0) == 0) {
-      continue;  // Kokkos' own options (--kokkos-num-threads=N), read by Kokkos::ScopeGuard
-    } else if (!a.empty() && a[0] == '-') {
-      throw cw::Error(fmt::format("unknown option '{}'\n{}", a, usage));
-    } else if (!o.case_file.empty()) {
-      throw cw::Error(fmt::format("more than one case file given ('{}' and '{}')", o.case_file, a));
-    } else {
-      o.case_file = a;
-    }
-  }
+  const Options o = cw::examples::parse_driver_options(argc, argv, usage, Options{});
   if (o.case_file.empty() && !o.print_case) throw cw::Error(fmt::format("no case file given\n{}", usage));
   return o;
 }

@@ -26,6 +26,8 @@
 #include <crosswind/vehicle/driver/yoshimoto.hpp>
 #include <crosswind/vehicle/planar_vehicle.hpp>
 #include <crosswind/vehicle/steering/paper_steering.hpp>
+
+#include "../common/driver_options.hpp"
 #include <crosswind/vehicle/tire.hpp>
 
 namespace cw = crosswind;
@@ -54,14 +56,8 @@ std::string preset_toml(const std::string& name) {
 
 bool is_les(const std::string& variant) { return variant == "coupled" || variant == "one-way"; }
 
-struct Options {
-  std::string case_file;
+struct Options : cw::examples::DriverOptions {
   std::vector<std::string> variants{"coupled", "one-way", "quasi-steady", "quasi-steady-fixed", "strip"};
-  std::vector<std::string> sets;
-  std::string preset = "default";
-  std::string out = "out/truck_gust";
-  bool print_case = false;
-  bool quiet = false;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -79,38 +75,20 @@ std::vector<std::string> split_list(const std::string& s) {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      CROSSWIND_REQUIRE(i + 1 < argc, "option {} needs a value\n{}", a, usage);
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      fmt::print("{}", usage);
-      std::exit(0);
-    } else if (a == "--variants") {
-      o.variants = split_list(value());
-    } else if (a == "--set") {
-      o.sets.push_back(value());
-    } else if (a == "--preset") {
-      o.preset = value();
-    } else if (a == "--out") {
-      o.out = value();
-    } else if (a == "--print-case") {
-      o.print_case = true;
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw cw::Error(fmt::format("unknown option '{}'\n{}", a, usage));
-    } else {
-      CROSSWIND_REQUIRE(o.case_file.empty(), "more than one case file given ('{}' and '{}')", o.case_file, a);
-      o.case_file = a;
-    }
-  }
+  cw::examples::DriverOptions defaults;
+  defaults.out = "out/truck_gust";
+  defaults.preset = "default";
+  static_cast<cw::examples::DriverOptions&>(o) =
+      cw::examples::parse_driver_options(argc, argv, usage, defaults, [&](const std::string& a, const auto& value) {
+        if (a != "--variants") return false;
+        o.variants = split_list(value());
+        return true;
+      });
   CROSSWIND_REQUIRE(!o.variants.empty(), "--variants: the list is empty");
   for (const auto& v : o.variants)
-    CROSSWIND_REQUIRE(is_les(v) || v == "quasi-steady" || v == "quasi-steady-fixed" || v == "strip" || v == "replay",
-                      "unknown variant '{}' (coupled, one-way, quasi-steady, quasi-steady-fixed, strip, replay)", v);
+    if (!(is_les(v) || v == "quasi-steady" || v == "quasi-steady-fixed" || v == "strip" || v == "replay"))
+      throw cw::Error(
+          fmt::format("unknown variant '{}' (coupled, one-way, quasi-steady, quasi-steady-fixed, strip, replay)", v));
   return o;
 }
 

@@ -45,6 +45,8 @@
 #include <crosswind/io/case_config.hpp>
 #include <crosswind/io/csv.hpp>
 
+#include "../common/driver_options.hpp"
+
 namespace cw = crosswind;
 using cw::coupling::TruckGustCase;
 
@@ -144,44 +146,13 @@ std::string preset_toml(const std::string& name) {
   throw cw::Error(fmt::format("--preset: unknown preset '{}' (default, smoke)", name));
 }
 
-struct Options {
-  std::string case_file;
-  std::vector<std::string> sets;
-  std::string preset = "default";
-  std::string out = "out/yaw_sweep";
-  bool print_case = false;
-  bool quiet = false;
-};
+using Options = cw::examples::DriverOptions;
 
 Options parse(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      CROSSWIND_REQUIRE(i + 1 < argc, "option {} needs a value\n{}", a, usage);
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      fmt::print("{}", usage);
-      std::exit(0);
-    } else if (a == "--set") {
-      o.sets.push_back(value());
-    } else if (a == "--preset") {
-      o.preset = value();
-    } else if (a == "--out") {
-      o.out = value();
-    } else if (a == "--print-case") {
-      o.print_case = true;
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw cw::Error(fmt::format("unknown option '{}'\n{}", a, usage));
-    } else {
-      CROSSWIND_REQUIRE(o.case_file.empty(), "more than one case file given ('{}' and '{}')", o.case_file, a);
-      o.case_file = a;
-    }
-  }
-  return o;
+  Options defaults;
+  defaults.out = "out/yaw_sweep";
+  defaults.preset = "default";
+  return cw::examples::parse_driver_options(argc, argv, usage, defaults);
 }
 
 // --- the flow around the yawed truck ----------------------------------------------------
