@@ -58,11 +58,11 @@ struct LesSpec {
   double margin = 1.0;        ///< the fine band reaches this far beyond the body on each side [m]
   double transition = 2.0;    ///< width of the tanh transition from fine to coarse cells [m] (grid/axis.hpp)
   double dt = 1.25e-3;        ///< flow step = coupling step [s] (largest local CFL 0.42 in the gust on the default grid)
-  double spinup = 1.0;        ///< flow time before t = 0 with the truck held at its initial state [s]
+  double spinup = 0.5;        ///< flow time before t = 0 with the truck held at its initial state [s] (with the 1.9 s before the gust reaches the nose, about five flow-throughs of the body)
   double cfl_limit = 1.0;     ///< a step above this local CFL number stops the run [-] (a blow-up guard)
   double load_filter = 0.02;  ///< time constant of the low-pass filter on the loads the vehicle gets [s] (aero/les.hpp)
   double nu = 1.5e-5;         ///< kinematic viscosity of air [m^2/s]
-  double poisson_tolerance = 1.0e-6;  ///< relative residual of each step's pressure solve [-] (docs/theory.md)
+  double poisson_tolerance = 1.0e-5;  ///< relative residual of each step's pressure solve [-] (docs/theory.md)
   double cs = 0.15;           ///< Smagorinsky constant (paper: 0.15)
   double a_plus = 26.0;       ///< Van Driest A+ (paper: 26)
   double upwind_share = 0.05; ///< upwind share of the central scheme away from the inlet (paper: 0.05)
