@@ -23,6 +23,7 @@
 #include <crosswind/poisson.hpp>
 
 namespace cw = crosswind;
+using crosswind::bench::timed;
 using Exec = Kokkos::DefaultExecutionSpace;
 using Mem = Exec::memory_space;
 
@@ -31,22 +32,6 @@ namespace {
 cw::grid::RectilinearGrid<Mem> periodic_cube(int n, int ghosts) {
   const auto a = cw::grid::Axis::uniform(0.0, 2.0 * M_PI, n);
   return cw::grid::RectilinearGrid<Mem>({a, a, a}, ghosts, {true, true, true});
-}
-
-// Times `body` (which launches kernels) between fences, per iteration; returns the total [s].
-template <class Body>
-double timed(benchmark::State& state, Body&& body) {
-  double total = 0.0;
-  for (auto _ : state) {
-    Kokkos::fence();
-    const auto t0 = std::chrono::steady_clock::now();
-    body();
-    Kokkos::fence();
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    state.SetIterationTime(t);
-    total += t;
-  }
-  return total;
 }
 
 // Bytes per cell counted for bytes/s: what the kernel must move at the least.

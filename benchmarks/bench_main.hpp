@@ -1,12 +1,34 @@
 #pragma once
 // The main of every crosswind benchmark executable: Kokkos is initialised here (the library
 // never does it), and the context names the crosswind version, git hash and Kokkos set-up.
+#include <chrono>
 #include <string>
 
 #include <Kokkos_Core.hpp>
 #include <benchmark/benchmark.h>
 
 #include <crosswind/config.hpp>
+
+namespace crosswind::bench {
+
+// Times `body` (which launches kernels) between fences, per iteration, as the benchmark's
+// manual time; returns the total [s].
+template <class Body>
+double timed(benchmark::State& state, Body&& body) {
+  double total = 0.0;
+  for (auto _ : state) {
+    Kokkos::fence();
+    const auto t0 = std::chrono::steady_clock::now();
+    body();
+    Kokkos::fence();
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    state.SetIterationTime(t);
+    total += t;
+  }
+  return total;
+}
+
+} // namespace crosswind::bench
 
 #define CROSSWIND_BENCHMARK_MAIN()                                                              \
   int main(int argc, char** argv) {                                                            \

@@ -6,7 +6,6 @@
 // grid 0: the default (80 x 28 x 20, stretch 12); 1: the earlier default (96 x 48 x 32,
 // stretch 8). Tolerance 1e-6 (the default) or 1e-8. Counters: cells/s, ns per cell and
 // step, CG iterations per step.
-#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -51,17 +50,10 @@ void BM_TruckGustLesStep(benchmark::State& state) {
   };
   for (int s = 0; s < 10; ++s) advance();
   long iterations = 0;
-  double seconds = 0.0;
-  for (auto _ : state) {
-    Kokkos::fence();
-    const auto t0 = std::chrono::steady_clock::now();
+  const double seconds = cw::bench::timed(state, [&] {
     advance();
-    Kokkos::fence();
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    state.SetIterationTime(t);
-    seconds += t;
     iterations += les.last_status().poisson.iterations;
-  }
+  });
   const double cells = static_cast<double>(grid.cell_count());
   const double steps = static_cast<double>(state.iterations());
   state.SetItemsProcessed(static_cast<int64_t>(steps * cells));

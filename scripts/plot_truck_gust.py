@@ -203,38 +203,33 @@ def fig10(runs, out):
     return ["fig10_deviation_yaw.png"]
 
 
-def fig11(runs, out):
-    """Y and psi, one-way LES vs quasi-steady, both at fixed attitude (paper Fig 11)."""
-    png = "fig11_one_way_vs_quasi_steady_fixed.png"
-    sel = pick(runs, ["one-way", "quasi-steady-fixed"], png)
+def comparison(runs, names, rows, title, png, out):
+    """Stacked rows of the variants names only; skipped (with a line) if one did not run."""
+    sel = pick(runs, names, png)
     if sel is None:
         return []
-    two_panels(sel, Y_ROW, PSI_ROW,
-               "One-way coupled: unsteady vs quasi-steady aerodynamics (cf. paper Fig 11)",
-               os.path.join(out, png))
+    stacked(sel, rows, title, os.path.join(out, png))
     return [png]
+
+
+def fig11(runs, out):
+    """Y and psi, one-way LES vs quasi-steady, both at fixed attitude (paper Fig 11)."""
+    return comparison(runs, ["one-way", "quasi-steady-fixed"], (Y_ROW, PSI_ROW),
+                      "One-way coupled: unsteady vs quasi-steady aerodynamics (cf. paper Fig 11)",
+                      "fig11_one_way_vs_quasi_steady_fixed.png", out)
 
 
 def fig12(runs, out):
     """Y and psi, fully coupled vs one-way coupled LES (paper Fig 12)."""
-    png = "fig12_coupled_vs_one_way.png"
-    sel = pick(runs, ["coupled", "one-way"], png)
-    if sel is None:
-        return []
-    two_panels(sel, Y_ROW, PSI_ROW, "Fully coupled vs one-way coupled (cf. paper Fig 12)",
-               os.path.join(out, png))
-    return [png]
+    return comparison(runs, ["coupled", "one-way"], (Y_ROW, PSI_ROW),
+                      "Fully coupled vs one-way coupled (cf. paper Fig 12)", "fig12_coupled_vs_one_way.png", out)
 
 
 def fig13(runs, out):
     """Yaw moment, fully coupled vs one-way coupled LES (paper Fig 13)."""
-    png = "fig13_yaw_moment_coupled_vs_one_way.png"
-    sel = pick(runs, ["coupled", "one-way"], png)
-    if sel is None:
-        return []
-    stacked(sel, [MW_ROW], "Aerodynamic yaw moment, fully vs one-way coupled (cf. paper Fig 13)",
-            os.path.join(out, png))
-    return [png]
+    return comparison(runs, ["coupled", "one-way"], [MW_ROW],
+                      "Aerodynamic yaw moment, fully vs one-way coupled (cf. paper Fig 13)",
+                      "fig13_yaw_moment_coupled_vs_one_way.png", out)
 
 
 def fig14(runs, calibrated, out):
