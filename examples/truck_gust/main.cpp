@@ -1,11 +1,14 @@
 // truck_gust: the paper's truck driving through a crosswind band, with the aerodynamics
 // of each variant. Usage:
-//   truck_gust [CASE.toml] [--variants LIST] [--set key=value]... [--preset NAME] [--out DIR] [--quiet]
+//   truck_gust [CASE.toml] [--variants LIST] [--set key=value]... [--preset NAME] [--out DIR]
+//              [--checkpoint-interval T] [--quiet]
+//   truck_gust --restart DIR [--checkpoint-interval T] [--quiet]
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,7 @@
 #include <crosswind/core/log.hpp>
 #include <crosswind/core/progress.hpp>
 #include <crosswind/motion.hpp>
+#include <crosswind/io/checkpoint.hpp>
 #include <crosswind/io/csv.hpp>
 #include <crosswind/vehicle/driver/none.hpp>
 #include <crosswind/vehicle/driver/yoshimoto.hpp>
@@ -37,10 +41,14 @@ using cw::coupling::TruckGustCase;
 namespace {
 
 const char* usage =
-    "usage: truck_gust [CASE.toml] [--variants LIST] [--set key=value]... [--preset NAME] [--out DIR] [--print-case] [--quiet]\n"
+    "usage: truck_gust [CASE.toml] [--variants LIST] [--set key=value]... [--preset NAME] [--out DIR]\n"
+    "                  [--checkpoint-interval T] [--print-case] [--quiet]\n"
+    "       truck_gust --restart DIR [--checkpoint-interval T] [--quiet]\n"
     "  variants: coupled, one-way (LES: two-way and one-way coupled), quasi-steady, quasi-steady-fixed, strip, replay\n"
     "  presets:  default, smoke (6 s on a tiny grid, for tests), paper (3.5 M cells)\n"
-    "  --print-case prints the whole configuration (every key) and exits; --quiet shows no progress\n";
+    "  --print-case prints the whole configuration (every key) and exits; --quiet shows no progress\n"
+    "  --checkpoint-interval T  writes a checkpoint every T simulated seconds into DIR/checkpoints\n"
+    "  --restart DIR  continues the run in DIR from its newest valid checkpoints, as it was set up\n";
 
 // Presets change the run's length and the LES's resolution, never the physics
 // (docs/cases.md, "Presets", states cells, cell size at the truck and dt of each).
@@ -58,6 +66,9 @@ bool is_les(const std::string& variant) { return variant == "coupled" || variant
 
 struct Options : cw::examples::DriverOptions {
   std::vector<std::string> variants{"coupled", "one-way", "quasi-steady", "quasi-steady-fixed", "strip"};
+  bool variants_given = false;
+  double checkpoint_interval = 0.0;  ///< simulated seconds; 0: no checkpoints
+  std::string restart;               ///< the output folder of the run to continue
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -80,10 +91,26 @@ Options parse(int argc, char** argv) {
   defaults.preset = "default";
   static_cast<cw::examples::DriverOptions&>(o) =
       cw::examples::parse_driver_options(argc, argv, usage, defaults, [&](const std::string& a, const auto& value) {
-        if (a != "--variants") return false;
-        o.variants = split_list(value());
+        if (a == "--variants") {
+          o.variants = split_list(value());
+          o.variants_given = true;
+        } else if (a == "--checkpoint-interval") {
+          const std::string v = value();
+          char* end = nullptr;
+          o.checkpoint_interval = std::strtod(v.c_str(), &end);
+          if (end == v.c_str() || *end != '\0' || !(o.checkpoint_interval > 0.0) || !std::isfinite(o.checkpoint_interval))
+            throw cw::Error(fmt::format("--checkpoint-interval expects a positive number of simulated seconds, got '{}'", v));
+        } else if (a == "--restart") {
+          o.restart = value();
+        } else {
+          return false;
+        }
         return true;
       });
+  if (!o.restart.empty() &&
+      (!o.case_file.empty() || !o.sets.empty() || o.variants_given || o.preset != "default" || o.out != defaults.out))
+    throw cw::Error(fmt::format("--restart {} continues that run as it was set up: it takes no case file, --set, --preset, "
+                                "--variants or --out", o.restart));
   CROSSWIND_REQUIRE(!o.variants.empty(), "--variants: the list is empty");
   for (const auto& v : o.variants)
     if (!(is_les(v) || v == "quasi-steady" || v == "quasi-steady-fixed" || v == "strip" || v == "replay"))
@@ -105,7 +132,51 @@ struct RecordedLes {
     output->record_step(t, les);
   }
   cw::AeroLoads evaluate(const cw::BodyKinematics& k) const { return les.evaluate(k); }
+  void save_state(cw::io::CheckpointWriter& out) const { les.save_state(out); }
+  void restore_state(cw::io::CheckpointReader& in) { les.restore_state(in); }
 };
+
+// --- checkpoints -----------------------------------------------------------------------
+
+// A variant's checkpoint payload: finished, its summary so far, the length of its CSV,
+// what its LES output wrote (LES variants), then coupling::Run's state.
+struct VariantCheckpoints {
+  std::optional<cw::io::CheckpointFolder> folder;  // none: no checkpoints are written
+  double interval = 0.0;
+  double last = 0.0;                               // time of the last checkpoint [s]
+  std::optional<cw::io::CheckpointReader> resume;  // a restart's: past the summary and CSV length
+  RunSummary summary;
+  std::uint64_t csv_bytes = 0;
+
+  bool due(double t) const { return folder && t >= last + interval - 1e-9; }
+};
+
+// What a restart needs besides the case (which is DIR/case.toml).
+struct RunRecord {
+  std::string variants, sources, base_dir;
+  double checkpoint_interval = 0.0;
+};
+const char* run_record_tag = "run";
+
+void write_run_record(const std::string& folder, std::uint64_t hash, const RunRecord& r) {
+  cw::io::CheckpointWriter w;
+  w.put(r.variants);
+  w.put(r.sources);
+  w.put(r.base_dir);
+  w.put(r.checkpoint_interval);
+  std::filesystem::create_directories(folder);
+  cw::io::write_checkpoint(folder + "/run.ckpt", {hash, 0, 0.0, run_record_tag}, w);
+}
+
+RunRecord read_run_record(const std::string& folder, std::uint64_t hash) {
+  cw::io::CheckpointReader in = cw::io::read_checkpoint(folder + "/run.ckpt", hash, run_record_tag);
+  RunRecord r;
+  in.get(r.variants);
+  in.get(r.sources);
+  in.get(r.base_dir);
+  in.get(r.checkpoint_interval);
+  return r;
+}
 
 // The run's progress line (LES variants: the flow's CFL and loads).
 template <class Aero>
@@ -118,16 +189,42 @@ std::string progress_detail(const RecordedLes<Les>& a, const cw::AeroLoads& e) {
                      a.les.last_status().poisson.iterations);
 }
 
-template <class Tire, class Driver, class Aero, class OnOutput>
+// on_output(t, aero) at each output; save_extra(writer) adds the provider's outputs to a checkpoint.
+template <class Tire, class Driver, class Aero, class OnOutput, class SaveExtra>
 RunSummary run_variant(const TruckGustCase& k, const std::array<Tire, 3>& tires, const Driver& driver, const Aero& aero,
                        const std::string& csv_path, const cw::coupling::RunParams& run_params, bool quiet,
-                       OnOutput&& on_output) {
+                       VariantCheckpoints& cp, OnOutput&& on_output, SaveExtra&& save_extra) {
   using Vehicle = cw::vehicle::PlanarVehicle<Tire, Driver, cw::vehicle::steering::PaperSteering>;
   Vehicle truck(k.vehicle, tires, driver, cw::vehicle::steering::PaperSteering(k.steering), k.initial);
-  cw::io::CsvWriter csv(csv_path, {"t", "X", "Y", "psi", "U", "V", "r", "A", "delta", "Fw", "Mw", "beta", "Vcw", "VR",
-                                   "Fd", "ay", "Fz11", "Fz12", "Fz21", "Fz22", "Fz31", "Fz32"});
-  RunSummary summary;
+  const std::vector<std::string> columns{"t", "X", "Y", "psi", "U", "V", "r", "A", "delta", "Fw", "Mw", "beta", "Vcw", "VR",
+                                         "Fd", "ay", "Fz11", "Fz12", "Fz21", "Fz22", "Fz31", "Fz32"};
+  std::optional<cw::io::CsvWriter> csv_file;
+  if (cp.resume)
+    csv_file.emplace(csv_path, columns, 10, cp.csv_bytes);
+  else
+    csv_file.emplace(csv_path, columns);
+  cw::io::CsvWriter& csv = *csv_file;
+  RunSummary summary = cp.resume ? cp.summary : RunSummary{};
   cw::coupling::Run<Vehicle, Aero> run(std::move(truck), aero, run_params);
+  if (cp.resume) {
+    run.restore_state(*cp.resume);
+    CROSSWIND_REQUIRE(cp.resume->at_end(), "{}: the checkpoint holds more than this build reads (another version?)",
+                      cp.resume->origin());
+    cp.last = run.vehicle().time();
+    cw::log::info("{}: continuing from its checkpoint at t = {} s (coupling step {})", csv_path, cp.last, run.step());
+  }
+  auto checkpoint = [&](bool finished) {
+    cw::io::CheckpointWriter w;
+    w.put(finished);
+    w.put(summary);
+    w.put(csv.bytes());
+    if (!finished) {
+      save_extra(w);
+      run.save_state(w);
+    }
+    cp.folder->write(run.step(), run.vehicle().time(), w);
+    cp.last = run.vehicle().time();
+  };
   cw::Progress progress(run_params.duration, !quiet, 10.0);
   run.execute([&](double t, const Vehicle& v, const Aero& a) -> bool {
     const auto& s = v.state();
@@ -147,12 +244,14 @@ RunSummary run_variant(const TruckGustCase& k, const std::array<Tire, 3>& tires,
                        csv_path, t, s.psi * 180.0 / cw::math::pi);
       return false;
     }
+    if (cp.due(t)) checkpoint(false);
     return true;
   });
   progress.finish();
   if constexpr (std::is_same_v<Driver, cw::vehicle::driver::Yoshimoto>) {
     if (run.vehicle().driver().active()) summary.driver_start = run.vehicle().driver().activation_time();
   }
+  if (cp.folder) checkpoint(true);
   return summary;
 }
 
@@ -212,7 +311,7 @@ cw::coupling::RunParams run_params(const TruckGustCase& k, const std::string& va
 
 template <class Motion>
 RunSummary run_les(const TruckGustCase& k, const Motion& motion, const std::string& variant, const Options& o,
-                   const std::string& csv) {
+                   const std::string& csv, VariantCheckpoints& cp) {
   using Les = cw::coupling::TruckGustLes<Motion>;
   const auto grid = cw::coupling::truck_gust_grid<typename Les::memory_space>(k);
   const double h[3] = {grid.axis(0).min_width(), grid.axis(1).min_width(), grid.axis(2).min_width()};
@@ -226,14 +325,19 @@ RunSummary run_les(const TruckGustCase& k, const Motion& motion, const std::stri
                 coupling.gust_smoothing);
   const cw::BodyKinematics k0{0.0, k.initial.X, k.initial.Y, k.initial.psi, k.initial.U, k.initial.V, k.initial.r};
   Les les(cw::coupling::truck_gust_flow(k, grid), body.body(), motion, cw::wind::CrosswindBand(k.gust),
-          coupling, k0);
-  auto output = std::make_shared<cw::coupling::TruckGustLesOutput<Les>>(k, les, body, o.out, variant);
+          coupling, k0, cp.resume ? cw::aero::LesStart::restored : cw::aero::LesStart::spin_up);
+  using Output = cw::coupling::TruckGustLesOutput<Les>;
+  typename Output::State resumed;
+  if (cp.resume) resumed.load(*cp.resume);
+  auto output = std::make_shared<Output>(k, les, body, o.out, variant, cp.resume ? &resumed : nullptr);
   const RecordedLes<Les> aero{les, output};
   RunSummary s;
   with_tires(k, [&](const auto& tires) {
     with_driver(k, [&](const auto& driver) {
-      s = run_variant(k, tires, driver, aero, csv, run_params(k, variant), o.quiet,
-                      [&](double t, const auto& a) { output->at_output(t, a.les); });
+      s = run_variant(
+          k, tires, driver, aero, csv, run_params(k, variant), o.quiet, cp,
+          [&](double t, const auto& a) { output->at_output(t, a.les); },
+          [&](cw::io::CheckpointWriter& w) { output->state().save(w); });
     });
   });
   return s;
@@ -248,46 +352,102 @@ std::string fmt_extreme(const cw::coupling::Extreme& e, const char* unit, double
 int main(int argc, char** argv) {
   Kokkos::ScopeGuard kokkos(argc, argv);
   try {
-    const Options o = parse(argc, argv);
+    Options o = parse(argc, argv);
     cw::io::CaseConfig config(cw::coupling::default_truck_gust_toml());
-    const std::string preset = preset_toml(o.preset);
-    if (!preset.empty()) config.merge_text(preset, "preset " + o.preset);
-    if (!o.case_file.empty()) config.merge_file(o.case_file);
-    for (const auto& s : o.sets) config.set(s);
+    // A restart reads the case the run wrote (every key resolved) and the record of how it
+    // was started; a new run builds the case from its layers.
+    RunRecord record;
+    const bool restart = !o.restart.empty();
+    if (restart) {
+      o.out = o.restart;
+      const std::string case_file = o.out + "/case.toml";
+      CROSSWIND_REQUIRE(std::filesystem::exists(case_file), "--restart {}: there is no run there (no {})", o.out,
+                        case_file);
+      config.merge_file(case_file);
+      record = read_run_record(o.out + "/checkpoints", cw::io::text_hash(config.dump()));
+      config.set_base_dir(record.base_dir);
+      o.variants = split_list(record.variants);
+      if (o.checkpoint_interval == 0.0) o.checkpoint_interval = record.checkpoint_interval;
+    } else {
+      const std::string preset = preset_toml(o.preset);
+      if (!preset.empty()) config.merge_text(preset, "preset " + o.preset);
+      if (!o.case_file.empty()) config.merge_file(o.case_file);
+      for (const auto& s : o.sets) config.set(s);
+      record = RunRecord{fmt::format("{}", fmt::join(o.variants, ",")), fmt::format("{}", fmt::join(config.sources(), " + ")),
+                         config.base_dir(), o.checkpoint_interval};
+    }
     const TruckGustCase k = cw::coupling::read_truck_gust_case(config);
     if (o.print_case) {
       fmt::print("{}\n", config.dump());
       return 0;
     }
 
-    std::filesystem::create_directories(o.out);
-    std::ofstream(o.out + "/case.toml") << config.dump();
+    const std::string checkpoints = o.out + "/checkpoints";
+    const std::uint64_t case_hash = cw::io::text_hash(config.dump());
+    if (!restart) {
+      std::filesystem::create_directories(o.out);
+      // A new run in an old folder: the old checkpoints describe outputs about to be replaced.
+      std::filesystem::remove_all(checkpoints);
+      std::ofstream(o.out + "/case.toml") << config.dump();
+      if (o.checkpoint_interval > 0.0) write_run_record(checkpoints, case_hash, record);
+    }
 
     std::string md = "# truck_gust summary\n\n";
-    md += fmt::format("Case: {}; tire model `{}`, driver `{}`. Angles in degrees.\n\n",
-                      fmt::join(config.sources(), " + "), k.tire_model, k.driver_model);
+    md += fmt::format("Case: {}; tire model `{}`, driver `{}`. Angles in degrees.\n\n", record.sources, k.tire_model,
+                      k.driver_model);
     md += "| variant | max abs Y [m] | max psi [deg] | min psi [deg] | peak Fw [N] | peak Mw [N m] | trough Mw [N m] | driver starts [s] | spun out [s] |\n";
     md += "|---|---|---|---|---|---|---|---|---|\n";
     const double deg = 180.0 / cw::math::pi;
     std::map<std::string, RunSummary> done;
     int failed = 0;
+    auto summary_row = [&](const std::string& variant, const RunSummary& s) {
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", variant, fmt_extreme(s.max_abs_Y, ""),
+                        fmt_extreme(s.max_psi, "", deg), fmt_extreme(s.min_psi, "", deg), fmt_extreme(s.peak_Fw, ""),
+                        fmt_extreme(s.peak_Mw, ""), fmt_extreme(s.trough_Mw, ""),
+                        s.driver_start < 0.0 ? std::string("never") : fmt::format("{:.2f}", s.driver_start),
+                        s.spin_out < 0.0 ? std::string("no") : fmt::format("{:.2f}", s.spin_out));
+    };
     for (const auto& variant : o.variants) {
       const std::string csv = o.out + "/" + variant + ".csv";
       RunSummary s;
+      VariantCheckpoints cp;
+      if (o.checkpoint_interval > 0.0) {
+        cp.folder.emplace(checkpoints, variant, case_hash);
+        cp.interval = o.checkpoint_interval;
+      }
+      if (restart) {
+        const cw::io::CheckpointFolder folder(checkpoints, variant, case_hash);
+        auto found = folder.newest_valid(
+            [&](const std::string& why) { cw::log::warning("{}: {}; trying the one before it", variant, why); });
+        if (!found.found) {
+          cw::log::info("{}: no valid checkpoint, the variant starts from the beginning", variant);
+        } else if (found.reader.get<bool>()) {  // finished
+          found.reader.get(s);
+          done[variant] = s;
+          cw::log::info("{}: finished before the restart ({})", variant, csv);
+          summary_row(variant, s);
+          continue;
+        } else {
+          found.reader.get(cp.summary);
+          found.reader.get(cp.csv_bytes);
+          cp.resume.emplace(std::move(found.reader));
+        }
+      }
       // A variant that fails while it runs (the LES's CFL guard, a non-finite state) keeps
       // what it wrote; the others still run, and the exit code says that one failed.
       try {
         if (variant == "coupled" && k.les.mesh_motion == "rotating_frame")
-          s = run_les(k, cw::motion::RotatingFrame{}, variant, o, csv);
+          s = run_les(k, cw::motion::RotatingFrame{}, variant, o, csv, cp);
         else if (variant == "coupled")
-          s = run_les(k, cw::motion::MovingBody{}, variant, o, csv);
+          s = run_les(k, cw::motion::MovingBody{}, variant, o, csv, cp);
         else if (variant == "one-way")
-          s = run_les(k, cw::motion::FixedAttitude(k.initial.X, k.initial.U), variant, o, csv);
+          s = run_les(k, cw::motion::FixedAttitude(k.initial.X, k.initial.U), variant, o, csv, cp);
         else
           with_tires(k, [&](const auto& tires) {
             with_driver(k, [&](const auto& driver) {
               with_aero(k, variant, [&](const auto& aero) {
-                s = run_variant(k, tires, driver, aero, csv, run_params(k, variant), o.quiet, [](double, const auto&) {});
+                s = run_variant(k, tires, driver, aero, csv, run_params(k, variant), o.quiet, cp,
+                                [](double, const auto&) {}, [](cw::io::CheckpointWriter&) {});
               });
             });
           });
@@ -299,11 +459,7 @@ int main(int argc, char** argv) {
       }
       done[variant] = s;
       cw::log::info("{}: wrote {}", variant, csv);
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", variant, fmt_extreme(s.max_abs_Y, ""),
-                        fmt_extreme(s.max_psi, "", deg), fmt_extreme(s.min_psi, "", deg), fmt_extreme(s.peak_Fw, ""),
-                        fmt_extreme(s.peak_Mw, ""), fmt_extreme(s.trough_Mw, ""),
-                        s.driver_start < 0.0 ? std::string("never") : fmt::format("{:.2f}", s.driver_start),
-                        s.spin_out < 0.0 ? std::string("no") : fmt::format("{:.2f}", s.spin_out));
+      summary_row(variant, s);
     }
     if (done.count("coupled") && done.count("quasi-steady") && done["coupled"].max_abs_Y.value > 0.0)
       md += fmt::format("\nMax abs Y, quasi-steady over coupled: {:.3f} (the paper: the quasi-steady deviation about 20 % "

@@ -67,6 +67,7 @@
 #include <crosswind/flow/boundary/gust_inflow.hpp>
 #include <crosswind/flow/les_solver.hpp>
 #include <crosswind/ibm/direct_forcing.hpp>
+#include <crosswind/io/checkpoint.hpp>
 #include <crosswind/motion/motion_contract.hpp>
 #include <crosswind/wind/crosswind_band.hpp>
 
@@ -94,6 +95,9 @@ std::array<double, 3> inner_air_moments(const Exec& exec, const Grid& grid, cons
 }
 
 } // namespace detail
+
+/// How an aero::Les begins: with its spin-up, or left for a restart to fill.
+enum class LesStart { spin_up, restored };
 
 /// Parameters of the coupling between the flow and the vehicle.
 struct LesCouplingParams {
@@ -127,11 +131,53 @@ public:
   /// \param flow    the solver, its fields at their initial state (they are set here to
   ///                the still air seen from the initial frame)
   /// \param initial the vehicle's kinematics at t = 0
+  /// \param start   `spin_up`: the flow starts as described above; `restored`: it is left
+  ///                as given, for a restart whose restore_state follows at once (the
+  ///                spin-up of a large grid would cost hours only to be overwritten)
   Les(Flow flow, const Body& body, const Motion& motion, const wind::CrosswindBand& band,
-      const LesCouplingParams& params, const BodyKinematics& initial)
+      const LesCouplingParams& params, const BodyKinematics& initial, LesStart start = LesStart::spin_up)
       : s_(std::make_shared<State>(std::move(flow), body, motion, band, params, initial)) {
     static_assert(motion::check_valid_mesh_motion<Motion>());
-    s_->start();
+    if (start == LesStart::spin_up) s_->start();
+  }
+
+  /// Writes the flow, the forcing and the coupling's own state (io/checkpoint.hpp): the
+  /// frame of the last step (the next inertial force is a difference from it), the held
+  /// and filtered loads, the spin-up offset, the wall distance of the body's last yaw.
+  void save_state(io::CheckpointWriter& out) const {
+    const State& s = *s_;
+    s.flow.save_state(out);
+    s.forcing.save_state(out);
+    out.put(s.frame);
+    out.put(s.status);
+    for (double v : {s.Fw, s.Mw, s.raw_Fw, s.raw_Mw, s.cfl, s.offset, s.wall_yaw}) out.put(v);
+    out.put(s.filtered);
+    out.put(s.wall_filled);
+    if (s.wall_filled) {
+      io::put_view(out, s.box_wall);
+      io::put_view(out, s.wall);
+    }
+    out.put(s.inner_air);
+    out.put(s.inner_air_known);
+  }
+  void restore_state(io::CheckpointReader& in) {
+    State& s = *s_;
+    s.flow.restore_state(in);
+    s.forcing.restore_state(in);
+    in.get(s.frame);
+    in.get(s.status);
+    for (double* v : {&s.Fw, &s.Mw, &s.raw_Fw, &s.raw_Mw, &s.cfl, &s.offset, &s.wall_yaw}) in.get(*v);
+    in.get(s.filtered);
+    in.get(s.wall_filled);
+    if (s.wall_filled) {
+      const auto& w0 = s.flow.wall_distance();
+      s.box_wall = field_type("crosswind::aero::Les::box_wall", w0.extent(0), w0.extent(1), w0.extent(2));
+      s.wall = field_type("crosswind::aero::Les::wall", w0.extent(0), w0.extent(1), w0.extent(2));
+      io::get_view(in, s.box_wall);
+      io::get_view(in, s.wall);
+    }
+    in.get(s.inner_air);
+    in.get(s.inner_air_known);
   }
 
   /// Advances the flow over [t, t + dt] with the vehicle's kinematics at t; holds the loads.

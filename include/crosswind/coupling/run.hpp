@@ -10,6 +10,7 @@
 
 #include <crosswind/core/error.hpp>
 #include <crosswind/core/exchange.hpp>
+#include <crosswind/io/checkpoint_archive.hpp>
 
 namespace crosswind::coupling {
 
@@ -73,8 +74,9 @@ public:
       else
         return observe(vehicle_.time(), vehicle_, aero_), true;
     };
-    if (!keep_going()) return false;
-    for (std::int64_t n = 1; n <= steps; ++n) {
+    if (step_ == 0 && !keep_going()) return false;
+    while (step_ < steps) {
+      const std::int64_t n = ++step_;
       if constexpr (detail::has_synchronize<Aero>::value) {
         const auto& s = vehicle_.state();
         aero_.synchronize(vehicle_.time(), BodyKinematics{vehicle_.time(), s.X, s.Y, s.psi, s.U, s.V, s.r});
@@ -89,11 +91,29 @@ public:
 
   const Vehicle& vehicle() const { return vehicle_; }
   const Aero& aero() const { return aero_; }
+  /// Coupling steps done.
+  std::int64_t step() const { return step_; }
+
+  /// The run's state (io/checkpoint_archive.hpp): the step count, the vehicle and the
+  /// provider (an LES: its flow; the models of the other variants hold none). Called from
+  /// the observer, it gives the state after an output: a run restored from it continues
+  /// with the next coupling step, without observing that output again.
+  void save_state(io::CheckpointWriter& out) const {
+    out.put(step_);
+    io::save_state_of(out, vehicle_);
+    io::save_state_of(out, aero_);
+  }
+  void restore_state(io::CheckpointReader& in) {
+    in.get(step_);
+    io::restore_state_of(in, vehicle_);
+    io::restore_state_of(in, aero_);
+  }
 
 private:
   Vehicle vehicle_;
   Aero aero_;
   RunParams p_;
+  std::int64_t step_ = 0;
 };
 
 } // namespace crosswind::coupling

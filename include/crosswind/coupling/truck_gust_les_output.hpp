@@ -18,6 +18,7 @@
 /// inlet's middle cell.
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -30,6 +31,7 @@
 #include <crosswind/coupling/truck_gust_les.hpp>
 #include <crosswind/grid/point_interpolation.hpp>
 #include <crosswind/ibm/surface_loads.hpp>
+#include <crosswind/io/checkpoint.hpp>
 #include <crosswind/io/csv.hpp>
 #include <crosswind/io/pvd_collection.hpp>
 #include <crosswind/io/vtk_rectilinear_writer.hpp>
@@ -41,8 +43,41 @@ class TruckGustLesOutput {
 public:
   using memory_space = typename Les::memory_space;
 
+  /// Where the output stood at a checkpoint: the CSV files' lengths, the snapshots done.
+  struct State {
+    std::uint64_t flow_bytes = 0, surface_bytes = 0;
+    std::uint64_t next_snapshot = 0;
+    std::vector<io::PvdCollection::Entry> pvd, surface_pvd;
+    void save(io::CheckpointWriter& out) const {
+      out.put(flow_bytes);
+      out.put(surface_bytes);
+      out.put(next_snapshot);
+      for (const auto* list : {&pvd, &surface_pvd}) {
+        out.put(static_cast<std::uint64_t>(list->size()));
+        for (const auto& e : *list) {
+          out.put(e.time);
+          out.put(e.file);
+        }
+      }
+    }
+    void load(io::CheckpointReader& in) {
+      in.get(flow_bytes);
+      in.get(surface_bytes);
+      in.get(next_snapshot);
+      for (auto* list : {&pvd, &surface_pvd}) {
+        list->resize(in.get<std::uint64_t>());
+        for (auto& e : *list) {
+          in.get(e.time);
+          in.get(e.file);
+        }
+      }
+    }
+  };
+
+  /// \param resume where a checkpoint left the output (null: a new run): the CSV files are
+  ///               cut back to their lengths then, and the .pvd files to their snapshots
   TruckGustLesOutput(const TruckGustCase& k, const Les& les, const TruckGustBody& body, const std::string& out_dir,
-                     const std::string& variant)
+                     const std::string& variant, const State* resume = nullptr)
       : out_(out_dir),
         variant_(variant),
         snapshots_(k.les.snapshots),
@@ -50,13 +85,19 @@ public:
         q_(0.5 * k.initial.U * k.initial.U),
         surface_(body.surface()),
         loads_(les.flow().grid(), body.surface(), surface_params(k)),
-        flow_csv_(out_dir + "/" + variant + "_flow.csv",
-                  {"t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "Fw_raw", "Mw_raw", "Fw", "Mw", "cfl", "poisson_iterations",
-                   "max_divergence"},
-                  17),
-        surface_csv_(out_dir + "/" + variant + "_surface.csv", {"t", "Fw", "Mw", "Fw_surface", "Mw_surface"}),
+        flow_csv_(open_csv(out_dir + "/" + variant + "_flow.csv",
+                           {"t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "Fw_raw", "Mw_raw", "Fw", "Mw", "cfl",
+                            "poisson_iterations", "max_divergence"},
+                           17, resume ? resume->flow_bytes : 0)),
+        surface_csv_(open_csv(out_dir + "/" + variant + "_surface.csv", {"t", "Fw", "Mw", "Fw_surface", "Mw_surface"}, 10,
+                              resume ? resume->surface_bytes : 0)),
         pvd_(out_dir + "/" + variant + ".pvd"),
         surface_pvd_(out_dir + "/" + variant + "_surface.pvd") {
+    if (resume) {
+      next_ = static_cast<std::size_t>(resume->next_snapshot);
+      pvd_.assign(resume->pvd);
+      surface_pvd_.assign(resume->surface_pvd);
+    }
     if (!snapshots_.empty()) {
       std::filesystem::create_directories(out_ + "/vtk");
       std::filesystem::create_directories(out_ + "/slices");
@@ -69,7 +110,7 @@ public:
     const flow::StepStatus& s = les.last_status();
     const BodyKinematics none{};
     const AeroLoads a = les.evaluate(none);
-    flow_csv_.row({t, l.force.x, l.force.y, l.force.z, l.moment.x, l.moment.y, l.moment.z, les.raw_side_force(),
+    flow_csv_->row({t, l.force.x, l.force.y, l.force.z, l.moment.x, l.moment.y, l.moment.z, les.raw_side_force(),
                    les.raw_yaw_moment(), a.Fw, a.Mw, les.cfl(),
                    static_cast<double>(s.poisson.iterations), s.max_divergence});
   }
@@ -81,14 +122,24 @@ public:
     const double yaw = les.forcing().motion().placement.yaw;
     const BodyKinematics none{};
     const AeroLoads a = les.evaluate(none);
-    surface_csv_.row({t, a.Fw, a.Mw, -s.force.x * std::sin(yaw) + s.force.y * std::cos(yaw), s.moment.z});
+    surface_csv_->row({t, a.Fw, a.Mw, -s.force.x * std::sin(yaw) + s.force.y * std::cos(yaw), s.moment.z});
     if (next_ < snapshots_.size() && t >= snapshots_[next_] - 1e-9) {
       write_snapshot(t, les);
       while (next_ < snapshots_.size() && t >= snapshots_[next_] - 1e-9) ++next_;
     }
   }
 
+  State state() const {
+    return State{flow_csv_->bytes(), surface_csv_->bytes(), next_, pvd_.entries(), surface_pvd_.entries()};
+  }
+
 private:
+  static std::unique_ptr<io::CsvWriter> open_csv(const std::string& path, const std::vector<std::string>& names, int digits,
+                                                 std::uint64_t resume_at) {
+    if (resume_at > 0) return std::make_unique<io::CsvWriter>(path, names, digits, resume_at);
+    return std::make_unique<io::CsvWriter>(path, names, digits);
+  }
+
   static ibm::SurfaceLoadParams surface_params(const TruckGustCase& k) {
     ibm::SurfaceLoadParams p;
     p.density = k.aero.rho;
@@ -164,7 +215,7 @@ private:
   double slice_z_, q_;
   const body::TriangleSurface<>& surface_;
   ibm::SurfaceLoads<memory_space> loads_;
-  io::CsvWriter flow_csv_, surface_csv_;
+  std::unique_ptr<io::CsvWriter> flow_csv_, surface_csv_;
   io::PvdCollection pvd_, surface_pvd_;
 };
 

@@ -58,6 +58,7 @@
 #include <crosswind/grid/location.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
 #include <crosswind/grid/staggered_fields.hpp>
+#include <crosswind/io/checkpoint.hpp>
 #include <crosswind/poisson/conjugate_gradient.hpp>
 #include <crosswind/poisson/poisson_operator.hpp>
 #include <crosswind/poisson/projection.hpp>
@@ -195,6 +196,38 @@ public:
   void set_wall_distance(const field_type& distance) {
     static_assert(Sgs::needs_wall_distance, "les: this SGS model reads no wall distance");
     Kokkos::deep_copy(wall_, distance);
+  }
+
+  /// \brief Writes what the next steps depend on (io/checkpoint.hpp): the fields, the AB2
+  /// history R^{n-1} and dt^{n-1}, the pressure increment that warm-starts the next solve,
+  /// the wall distance, the frame terms, time and step count. The rest of the solver is
+  /// scratch rewritten before it is read, or set from the case.
+  void save_state(io::CheckpointWriter& out) const {
+    for (const field_type* q : {&fields_.u, &fields_.v, &fields_.w, &fields_.p, &fields_.nu_t, &phi_}) io::put_view(out, *q);
+    for (int c = 0; c < 3; ++c) io::put_view(out, rhs_old_[c]);
+    out.put(static_cast<bool>(wall_.data() != nullptr));
+    if (wall_.data() != nullptr) io::put_view(out, wall_);
+    out.put(params_.body_force);
+    out.put(params_.frame_rotation);
+    out.put(params_.frame_rotation_rate);
+    out.put(time_);
+    out.put(dt_old_);
+    out.put(steps_);
+  }
+  /// Reads what save_state wrote, on a solver built from the same case.
+  void restore_state(io::CheckpointReader& in) {
+    for (const field_type* q : {&fields_.u, &fields_.v, &fields_.w, &fields_.p, &fields_.nu_t, &phi_}) io::get_view(in, *q);
+    for (int c = 0; c < 3; ++c) io::get_view(in, rhs_old_[c]);
+    const bool wall = in.get<bool>();
+    CROSSWIND_REQUIRE(wall == (wall_.data() != nullptr), "{}: the checkpoint's SGS model {} a wall distance, this one {}",
+                      in.origin(), wall ? "reads" : "reads no", wall ? "does not" : "does");
+    if (wall) io::get_view(in, wall_);
+    in.get(params_.body_force);
+    in.get(params_.frame_rotation);
+    in.get(params_.frame_rotation_rate);
+    in.get(time_);
+    in.get(dt_old_);
+    in.get(steps_);
   }
 
   /// \brief Samples u, v, w from host functors f(x, y, z) at the face centres, fills the

@@ -67,6 +67,7 @@
 #include <crosswind/grid/rectilinear_grid.hpp>
 #include <crosswind/grid/staggered_fields.hpp>
 #include <crosswind/ibm/rigid_motion.hpp>
+#include <crosswind/io/checkpoint.hpp>
 
 namespace crosswind::ibm {
 
@@ -149,6 +150,24 @@ public:
     velocity_ = RigidVelocity(motion);
     moment_centre_ = placed_.to_query_frame(params_.moment_centre);
     distances_current_ = false;
+  }
+
+  /// \brief Writes what the next forcing depends on besides the flow (io/checkpoint.hpp):
+  /// the pose, the last loads and the momentum of the forced points, whose change over
+  /// the next step enters its loads.
+  void save_state(io::CheckpointWriter& out) const {
+    out.put(motion_);
+    out.put(momentum_prev_);
+    out.put(angular_prev_);
+    out.put(has_previous_);
+    out.put(loads_);
+  }
+  void restore_state(io::CheckpointReader& in) {
+    set_motion(in.get<RigidMotion>());
+    in.get(momentum_prev_);
+    in.get(angular_prev_);
+    in.get(has_previous_);
+    in.get(loads_);
   }
 
   const RigidMotion& motion() const { return motion_; }

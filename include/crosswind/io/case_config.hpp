@@ -143,6 +143,9 @@ public:
   }
   const std::vector<std::string>& sources() const { return sources_; }
   const std::string& base_dir() const { return base_dir_; }
+  /// Resolves relative paths against `dir` from now on (a restart reads the case from its
+  /// output folder but must find the files where the first run found them).
+  void set_base_dir(std::string dir) { base_dir_ = std::move(dir); }
 
 private:
   static toml::table parse_text(std::string_view text, const std::string& origin) {

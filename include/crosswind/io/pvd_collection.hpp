@@ -67,6 +67,19 @@ public:
     }
   }
 
+  /// Replaces the entries (a restart's, from its checkpoint) and rewrites the file, which
+  /// drops the snapshots a killed run added after that checkpoint; no entries: no file, as
+  /// before the first `add`.
+  void assign(std::vector<Entry> entries) {
+    entries_ = std::move(entries);
+    if (!entries_.empty()) {
+      write();
+    } else {
+      std::error_code ec;
+      std::filesystem::remove(path_, ec);
+    }
+  }
+
   /// Rewrites the .pvd file from the entries (atomically; throws crosswind::Error naming it).
   void write() const {
     detail::write_file_atomically(path_, [this](std::ostream& out) {

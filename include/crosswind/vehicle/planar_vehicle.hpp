@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include <crosswind/io/checkpoint_archive.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/core/exchange.hpp>
 #include <crosswind/vehicle/axle_loads.hpp>
@@ -124,6 +125,28 @@ public:
     in.dY = s.U * sn + s.V * c;
     in.ddY = ds.U * sn + s.U * s.r * c + ds.V * c - s.V * s.r * sn;
     return in;
+  }
+
+  /// Writes what the vehicle's future depends on (io/checkpoint_archive.hpp): the state,
+  /// the clock, the last solve's a_y, δ and Jacobian (the next solve starts from them, so
+  /// they change its round-off), and the driver's and steering's own state.
+  void save_state(io::CheckpointWriter& out) const {
+    out.put(state_);
+    out.put(t0_);
+    out.put(t_);
+    out.put(steps_);
+    out.put(guess_);
+    io::save_state_of(out, driver_);
+    io::save_state_of(out, steering_);
+  }
+  void restore_state(io::CheckpointReader& in) {
+    in.get(state_);
+    in.get(t0_);
+    in.get(t_);
+    in.get(steps_);
+    in.get(guess_);
+    io::restore_state_of(in, driver_);
+    io::restore_state_of(in, steering_);
   }
 
   const VehicleState& state() const { return state_; }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include <crosswind/io/checkpoint_archive.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/vehicle/driver/driver_contract.hpp>
 
@@ -54,6 +55,22 @@ public:
       force_ = -p_.gain * epsilon_;
       ++samples_;
     }
+  }
+
+  /// The hold: whether the driver has woken, when, how many samples since, ε and F_d.
+  void save_state(io::CheckpointWriter& out) const {
+    out.put(active_);
+    out.put(activation_time_);
+    out.put(samples_);
+    out.put(epsilon_);
+    out.put(force_);
+  }
+  void restore_state(io::CheckpointReader& in) {
+    in.get(active_);
+    in.get(activation_time_);
+    in.get(samples_);
+    in.get(epsilon_);
+    in.get(force_);
   }
 
   double steering_force() const { return force_; }
