@@ -48,3 +48,9 @@ set_tests_properties(verification.truck_gust_coupled_dt_convergence PROPERTIES L
 add_test(NAME smoke.truck_gust_les_rotating_frame
          COMMAND truck_gust --preset smoke --variants coupled --quiet --set les.mesh_motion=rotating_frame --out "${CMAKE_CURRENT_BINARY_DIR}/smoke-rotating")
 set_tests_properties(smoke.truck_gust_les_rotating_frame PROPERTIES LABELS smoke TIMEOUT 300)
+# Killed with SIGKILL at five points and restarted each time (two of them past a corrupted
+# checkpoint), the smoke run writes the same files as an uninterrupted one, byte for byte.
+add_test(NAME smoke.truck_gust_restart_is_bitwise
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py" "$<TARGET_FILE:truck_gust>"
+                 "${CMAKE_CURRENT_BINARY_DIR}/restart")
+set_tests_properties(smoke.truck_gust_restart_is_bitwise PROPERTIES LABELS smoke TIMEOUT 400)
