@@ -54,3 +54,9 @@ add_test(NAME smoke.truck_gust_restart_is_bitwise
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py" "$<TARGET_FILE:truck_gust>"
                  "${CMAKE_CURRENT_BINARY_DIR}/restart")
 set_tests_properties(smoke.truck_gust_restart_is_bitwise PROPERTIES LABELS smoke TIMEOUT 400)
+# The blow-up guard stops a variant whose CFL number passes les.cfl_limit (naming the step,
+# time and cell), snapshots the flow, keeps the checkpoints; a restart fails alike.
+add_test(NAME smoke.truck_gust_blow_up_guard
+         COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:truck_gust>" "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/blow-up"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_blow_up.cmake")
+set_tests_properties(smoke.truck_gust_blow_up_guard PROPERTIES LABELS smoke TIMEOUT 200)

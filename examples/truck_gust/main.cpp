@@ -121,6 +121,18 @@ Options parse(int argc, char** argv) {
 
 // --- one variant ---------------------------------------------------------------------
 
+// Runs step(); a flow step that fails leaves the flow as it failed: snapshot it for
+// diagnosis (the checkpoints on disk all come from good steps and stay).
+template <class Output, class Les, class Step>
+void snapshot_on_failure(Output& output, const Les& les, Step&& step) {
+  try {
+    step();
+  } catch (const cw::Error& e) {
+    const std::string vtr = output.write_failure_snapshot(les);
+    throw cw::Error(vtr.empty() ? e.what() : fmt::format("{}\n  the flow as it failed: {}", e.what(), vtr));
+  }
+}
+
 // An LES provider that writes its flow CSV after every flow step.
 template <class Les>
 struct RecordedLes {
@@ -128,7 +140,7 @@ struct RecordedLes {
   Les les;
   std::shared_ptr<cw::coupling::TruckGustLesOutput<Les>> output;
   void synchronize(double t, const cw::BodyKinematics& k) {
-    les.synchronize(t, k);
+    snapshot_on_failure(*output, les, [&] { les.synchronize(t, k); });
     output->record_step(t, les);
   }
   cw::AeroLoads evaluate(const cw::BodyKinematics& k) const { return les.evaluate(k); }
@@ -325,11 +337,12 @@ RunSummary run_les(const TruckGustCase& k, const Motion& motion, const std::stri
                 coupling.gust_smoothing);
   const cw::BodyKinematics k0{0.0, k.initial.X, k.initial.Y, k.initial.psi, k.initial.U, k.initial.V, k.initial.r};
   Les les(cw::coupling::truck_gust_flow(k, grid), body.body(), motion, cw::wind::CrosswindBand(k.gust),
-          coupling, k0, cp.resume ? cw::aero::LesStart::restored : cw::aero::LesStart::spin_up);
+          coupling, k0, cw::aero::LesStart::deferred);
   using Output = cw::coupling::TruckGustLesOutput<Les>;
   typename Output::State resumed;
   if (cp.resume) resumed.load(*cp.resume);
   auto output = std::make_shared<Output>(k, les, body, o.out, variant, cp.resume ? &resumed : nullptr);
+  if (!cp.resume) snapshot_on_failure(*output, les, [&] { les.spin_up(); });
   const RecordedLes<Les> aero{les, output};
   RunSummary s;
   with_tires(k, [&](const auto& tires) {
@@ -388,7 +401,7 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(o.out);
       // A new run in an old folder: the old checkpoints describe outputs about to be replaced.
       std::filesystem::remove_all(checkpoints);
-      std::ofstream(o.out + "/case.toml") << config.dump();
+      cw::io::write_text_atomically(o.out + "/case.toml", config.dump());
       if (o.checkpoint_interval > 0.0) write_run_record(checkpoints, case_hash, record);
     }
 
@@ -465,7 +478,7 @@ int main(int argc, char** argv) {
       md += fmt::format("\nMax abs Y, quasi-steady over coupled: {:.3f} (the paper: the quasi-steady deviation about 20 % "
                         "greater)\n",
                         done["quasi-steady"].max_abs_Y.value / done["coupled"].max_abs_Y.value);
-    std::ofstream(o.out + "/summary.md") << md;
+    cw::io::write_text_atomically(o.out + "/summary.md", md);
     fmt::print("\n{}\n", md);
     cw::log::info("outputs in {}/ (plot them: scripts/plot_truck_gust.py {})", o.out, o.out);
     return failed > 0 ? 2 : 0;

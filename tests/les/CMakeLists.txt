@@ -4,3 +4,4 @@ crosswind_add_test(test_lid_driven_cavity_coarse SOURCES test_lid_driven_cavity_
 crosswind_add_test(test_lid_driven_cavity SOURCES test_lid_driven_cavity.cpp LABELS long)
 crosswind_add_test(test_les_float SOURCES test_les_float.cpp LABELS verification)
 crosswind_add_test(test_les_rotating_frame SOURCES test_rotating_frame.cpp LABELS unit)
+crosswind_add_test(test_les_state SOURCES test_les_state.cpp LABELS unit)

@@ -96,8 +96,9 @@ std::array<double, 3> inner_air_moments(const Exec& exec, const Grid& grid, cons
 
 } // namespace detail
 
-/// How an aero::Les begins: with its spin-up, or left for a restart to fill.
-enum class LesStart { spin_up, restored };
+/// How an aero::Les begins: with its spin-up, or left for the caller to call spin_up()
+/// (to handle its failure with the provider in hand) or restore_state (a restart).
+enum class LesStart { spin_up, deferred };
 
 /// Parameters of the coupling between the flow and the vehicle.
 struct LesCouplingParams {
@@ -131,15 +132,18 @@ public:
   /// \param flow    the solver, its fields at their initial state (they are set here to
   ///                the still air seen from the initial frame)
   /// \param initial the vehicle's kinematics at t = 0
-  /// \param start   `spin_up`: the flow starts as described above; `restored`: it is left
-  ///                as given, for a restart whose restore_state follows at once (the
-  ///                spin-up of a large grid would cost hours only to be overwritten)
+  /// \param start   `spin_up`: the flow starts as described above; `deferred`: it is left
+  ///                as given until spin_up() or restore_state (a restart: the spin-up of a
+  ///                large grid would cost hours only to be overwritten)
   Les(Flow flow, const Body& body, const Motion& motion, const wind::CrosswindBand& band,
       const LesCouplingParams& params, const BodyKinematics& initial, LesStart start = LesStart::spin_up)
       : s_(std::make_shared<State>(std::move(flow), body, motion, band, params, initial)) {
     static_assert(motion::check_valid_mesh_motion<Motion>());
     if (start == LesStart::spin_up) s_->start();
   }
+
+  /// The still air of the initial frame and the spin-up (for LesStart::deferred).
+  void spin_up() { s_->start(); }
 
   /// Writes the flow, the forcing and the coupling's own state (io/checkpoint.hpp): the
   /// frame of the last step (the next inertial force is a difference from it), the held
@@ -380,10 +384,19 @@ private:
       }
       status = flow.step(exec, params.dt, forcing);
       forcing.extend_pressure(exec, flow.fields().p);
+      // The blow-up guard: one reduction per step, which a value that is not finite also trips.
       cfl = flow.local_cfl(exec, params.dt);
-      CROSSWIND_REQUIRE(std::isfinite(cfl) && cfl <= params.cfl_limit,
-                        "les: the CFL number reached {:.3g} at flow time {} s (limit {}); lower {} (now {} s) or refine less",
-                        cfl, flow.time(), params.cfl_limit, params.dt_key, params.dt);
+      if (!(cfl <= params.cfl_limit)) {
+        const auto d = flow.diagnose(params.dt);
+        const double t = flow.time() - params.spinup;  // the vehicle's time (negative: in the spin-up)
+        if (d.quantity != "CFL")
+          throw Error(fmt::format("les: the flow blew up in flow step {} (t = {:.6g} s): {} = {} {}; lower {} (now {} s) or "
+                                  "refine less",
+                                  flow.steps(), t, d.quantity, d.value, d.where(), params.dt_key, params.dt));
+        throw Error(fmt::format("les: the CFL number reached {:.3g} (limit {}) in flow step {} (t = {:.6g} s) {}; lower {} "
+                                "(now {} s) or refine less",
+                                cfl, params.cfl_limit, flow.steps(), t, d.where(), params.dt_key, params.dt));
+      }
     }
   };
 

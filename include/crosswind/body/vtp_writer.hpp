@@ -27,6 +27,7 @@
 
 #include <crosswind/body/triangle_surface.hpp>
 #include <crosswind/core/error.hpp>
+#include <crosswind/io/atomic_file.hpp>
 
 namespace crosswind::body {
 
@@ -85,19 +86,7 @@ void write_surface_vtp(const std::string& path, const TriangleSurface<MemorySpac
                       a.values.size(), surface.faces().size());
   }
   const std::string text = detail::vtp_text(surface.vertices(), surface.faces(), arrays);
-  const std::string tmp = path + ".tmp";
-  std::FILE* file = std::fopen(tmp.c_str(), "wb");
-  CROSSWIND_REQUIRE(file != nullptr, "cannot write '{}': cannot create '{}' (does the folder exist?)", path, tmp);
-  const bool wrote = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  const bool closed = std::fclose(file) == 0;
-  std::error_code ec;
-  if (wrote && closed) std::filesystem::rename(tmp, path, ec);
-  if (!(wrote && closed) || ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-  }
-  CROSSWIND_REQUIRE(wrote && closed, "cannot write '{}': writing '{}' failed (disk full?)", path, tmp);
-  CROSSWIND_REQUIRE(!ec, "cannot write '{}': renaming '{}' onto it failed: {}", path, tmp, ec.message());
+  io::write_text_atomically(path, text);
 }
 
 } // namespace crosswind::body

@@ -28,6 +28,7 @@
 #include <fmt/format.h>
 
 #include <crosswind/body/vtp_writer.hpp>
+#include <crosswind/core/log.hpp>
 #include <crosswind/coupling/truck_gust_les.hpp>
 #include <crosswind/grid/point_interpolation.hpp>
 #include <crosswind/ibm/surface_loads.hpp>
@@ -126,6 +127,22 @@ public:
     if (next_ < snapshots_.size() && t >= snapshots_[next_] - 1e-9) {
       write_snapshot(t, les);
       while (next_ < snapshots_.size() && t >= snapshots_[next_] - 1e-9) ++next_;
+    }
+  }
+
+  /// After a failed flow step: the fields as they are, `vtk/<variant>_failed_<step>.vtr`
+  /// (not in the .pvd, which lists the run's good snapshots); returns its path. A write
+  /// that fails too is reported and swallowed, so the flow's own error is the one that ends
+  /// the run.
+  std::string write_failure_snapshot(const Les& les) noexcept {
+    const std::string vtr = fmt::format("{}/vtk/{}_failed_{:06d}.vtr", out_, variant_, les.flow().steps());
+    try {
+      std::filesystem::create_directories(out_ + "/vtk");
+      io::write_flow_vtr(vtr, les.flow().grid(), les.flow().fields(), {}, io::VtkPrecision::float32);
+      return vtr;
+    } catch (const std::exception& e) {
+      log::error("{}: the diagnostic snapshot could not be written: {}", vtr, e.what());
+      return {};
     }
   }
 

@@ -39,6 +39,7 @@
 #include <array>
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <Kokkos_Core.hpp>
@@ -343,10 +344,12 @@ public:
   /// max_cells dt (Σ_d |u_d| / Δx_d + 2 (ν + ν_t) Σ_d 1/Δx_d²), |u_d| the larger of the
   /// cell's two faces. Each cell's own widths and eddy viscosity, so unlike max_stable_dt it
   /// does not pair the fastest velocity and the largest ν_t of the far field with the
-  /// smallest cell at the body. Blocks.
+  /// smallest cell at the body. A cell whose velocities, pressure or ν_t are not finite
+  /// counts as `non_finite_cfl` (a max over NaN would skip it), so this one reduction is
+  /// also the blow-up check of a step; `diagnose` then finds the cell. Blocks.
   template <class Exec>
   double local_cfl(const Exec& exec, double dt) const {
-    const auto u = fields_.u, v = fields_.v, w = fields_.w, nt = fields_.nu_t;
+    const auto u = fields_.u, v = fields_.v, w = fields_.w, nt = fields_.nu_t, p = fields_.p;
     const auto w0 = grid_.widths(0), w1 = grid_.widths(1), w2 = grid_.widths(2);
     const double nu = params_.nu;
     const double rate = crosswind::detail::max_cells(
@@ -356,11 +359,79 @@ public:
           const double av = math::max(math::abs(static_cast<double>(v(i, j, k))), math::abs(static_cast<double>(v(i, j + 1, k))));
           const double aw = math::max(math::abs(static_cast<double>(w(i, j, k))), math::abs(static_cast<double>(w(i, j, k + 1))));
           const double hx = w0(i), hy = w1(j), hz = w2(k);
-          const double r = au / hx + av / hy + aw / hz +
-                           2.0 * (nu + static_cast<double>(nt(i, j, k))) * (1.0 / (hx * hx) + 1.0 / (hy * hy) + 1.0 / (hz * hz));
+          double r = au / hx + av / hy + aw / hz +
+                     2.0 * (nu + static_cast<double>(nt(i, j, k))) * (1.0 / (hx * hx) + 1.0 / (hy * hy) + 1.0 / (hz * hz));
+          // x − x is 0 for a finite x and NaN for ±∞ and NaN (a NaN velocity or ν_t makes r NaN).
+          const double all = r + static_cast<double>(p(i, j, k));
+          if (!(all - all == 0.0)) r = non_finite_cfl;
           acc = r > acc ? r : acc;
         });
     return dt * rate;
+  }
+
+  /// What local_cfl returns for a dt of 1 s when a value is not finite.
+  static constexpr double non_finite_cfl = 1e300;
+
+  /// Where a step went wrong: the first interior cell with a value that is not finite,
+  /// or else the cell of the largest local CFL number (local_cfl).
+  struct CellDiagnosis {
+    int i = 0, j = 0, k = 0;      ///< interior cell indices (0-based, ghosts not counted)
+    double x = 0, y = 0, z = 0;   ///< its centre [m]
+    std::string quantity;         ///< "u", "v", "w", "p", "nu_t", or "CFL"
+    double value = 0.0;           ///< the offending value (the CFL number for "CFL")
+    double cfl = 0.0;             ///< the cell's local CFL number
+    double speed = 0.0;           ///< its largest face velocity magnitude [m/s]
+    /// "in cell (i, j, k) at (x, y, z) = (…) m (largest face velocity … m/s)"
+    std::string where() const {
+      return fmt::format("in cell ({}, {}, {}) at (x, y, z) = ({:.3f}, {:.3f}, {:.3f}) m (largest face velocity {:.4g} m/s)",
+                         i, j, k, x, y, z, speed);
+    }
+  };
+  /// Finds that cell on the host (it copies the fields: call it after a failure only).
+  CellDiagnosis diagnose(double dt) const {
+    const auto to_host = [](const field_type& q) { return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), q); };
+    const auto u = to_host(fields_.u), v = to_host(fields_.v), w = to_host(fields_.w), p = to_host(fields_.p),
+               nt = to_host(fields_.nu_t);
+    const int g = grid_.ghosts();
+    CellDiagnosis worst, bad;
+    bool found_bad = false;
+    worst.cfl = -1.0;
+    for (int k = g; k < g + grid_.cells(2) && !found_bad; ++k)
+      for (int j = g; j < g + grid_.cells(1) && !found_bad; ++j)
+        for (int i = g; i < g + grid_.cells(0) && !found_bad; ++i) {
+          const double values[8] = {double(u(i, j, k)), double(u(i + 1, j, k)), double(v(i, j, k)), double(v(i, j + 1, k)),
+                                    double(w(i, j, k)), double(w(i, j, k + 1)), double(p(i, j, k)), double(nt(i, j, k))};
+          static const char* names[8] = {"u", "u", "v", "v", "w", "w", "p", "nu_t"};
+          const double hx = grid_.axis(0).width(i - g), hy = grid_.axis(1).width(j - g), hz = grid_.axis(2).width(k - g);
+          const double au = std::max(std::abs(values[0]), std::abs(values[1])),
+                       av = std::max(std::abs(values[2]), std::abs(values[3])),
+                       aw = std::max(std::abs(values[4]), std::abs(values[5]));
+          const double cfl = dt * (au / hx + av / hy + aw / hz +
+                                   2.0 * (params_.nu + values[7]) * (1.0 / (hx * hx) + 1.0 / (hy * hy) + 1.0 / (hz * hz)));
+          CellDiagnosis here;
+          here.i = i - g;
+          here.j = j - g;
+          here.k = k - g;
+          here.x = grid_.axis(0).centre(i - g);
+          here.y = grid_.axis(1).centre(j - g);
+          here.z = grid_.axis(2).centre(k - g);
+          here.cfl = cfl;
+          here.speed = std::max({au, av, aw});
+          for (int q = 0; q < 8; ++q)
+            if (!std::isfinite(values[q])) {
+              bad = here;
+              bad.quantity = names[q];
+              bad.value = values[q];
+              found_bad = true;
+              break;
+            }
+          if (!found_bad && cfl > worst.cfl) {
+            worst = here;
+            worst.quantity = "CFL";
+            worst.value = cfl;
+          }
+        }
+    return found_bad ? bad : worst;
   }
 
   /// \brief Kinetic energy ½ Σ u_c² V_c over the staggered control volumes [m⁵/s²]

@@ -28,12 +28,11 @@
 #include <type_traits>
 #include <vector>
 
-#include <unistd.h>
-
 #include <Kokkos_Core.hpp>
 #include <fmt/format.h>
 
 #include <crosswind/core/error.hpp>
+#include <crosswind/io/atomic_file.hpp>
 #include <crosswind/io/checkpoint_archive.hpp>
 
 namespace crosswind::io {
@@ -79,28 +78,6 @@ struct CheckpointHeader {
 
 namespace detail {
 inline constexpr char checkpoint_magic[8] = {'C', 'W', 'C', 'K', 'P', 'T', '0', '1'};
-
-/// Writes `bytes` to `path` through `path.tmp`: written, flushed, synced, renamed, so a
-/// reader finds the old file or the whole new one, never a part. Throws naming the file.
-inline void write_bytes_atomically(const std::string& path, const std::string& bytes) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  CROSSWIND_REQUIRE(f != nullptr, "cannot create '{}': {}", tmp, std::strerror(errno));
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  const int saved = errno;
-  const bool flushed = written && std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
-  const bool closed = std::fclose(f) == 0;
-  if (!(written && flushed && closed)) {
-    std::remove(tmp.c_str());
-    throw Error(fmt::format("cannot write '{}' ({} bytes): {}", path, bytes.size(), std::strerror(written ? errno : saved)));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw Error(fmt::format("cannot rename '{}' to '{}': {}", tmp, path, ec.message()));
-  }
-}
 } // namespace detail
 
 /// Writes a checkpoint file atomically.
@@ -116,7 +93,7 @@ inline void write_checkpoint(const std::string& path, const CheckpointHeader& h,
   raw(static_cast<std::uint64_t>(p.size()));
   raw(fnv1a64(p.data(), p.size()));
   out += p;
-  detail::write_bytes_atomically(path, out);
+  write_text_atomically(path, out);
 }
 
 /// Reads and checks a checkpoint file: its header must carry `case_hash` and `tag`.

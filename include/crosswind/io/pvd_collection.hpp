@@ -82,7 +82,7 @@ public:
 
   /// Rewrites the .pvd file from the entries (atomically; throws crosswind::Error naming it).
   void write() const {
-    detail::write_file_atomically(path_, [this](std::ostream& out) {
+    io::write_file_atomically(path_, [this](std::ostream& out) {
       out << fmt::format("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"{}\">\n"
                          "  <Collection>\n",
                          detail::host_is_little_endian() ? "LittleEndian" : "BigEndian");

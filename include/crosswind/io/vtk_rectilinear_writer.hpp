@@ -48,6 +48,7 @@
 #include <Kokkos_Core.hpp>
 #include <fmt/format.h>
 
+#include <crosswind/io/atomic_file.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/grid/location.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
@@ -104,41 +105,6 @@ inline std::string xml_escape(const std::string& text) {
     }
   }
   return out;
-}
-
-/// \brief Writes a file atomically: `write(std::ostream&)` fills `path + ".tmp"`, which is
-/// flushed, checked and renamed onto `path`.
-///
-/// On failure (the folder is missing or not writable, the disk is full, `write` throws)
-/// the temporary file is removed, `path` is left as it was, and a crosswind::Error naming
-/// `path` is thrown (an exception from `write` is rethrown as it is).
-template <class Write>
-void write_file_atomically(const std::string& path, Write&& write) {
-  const std::string tmp = path + ".tmp";
-  std::error_code ignored;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    CROSSWIND_REQUIRE(out.is_open(), "cannot write '{}': cannot create the temporary file '{}' (does the folder exist?)",
-                      path, tmp);
-    try {
-      write(static_cast<std::ostream&>(out));
-      out.flush();
-    } catch (...) {
-      out.close();
-      std::filesystem::remove(tmp, ignored);
-      throw;
-    }
-    const bool written = out.good();
-    out.close();
-    const bool closed = !out.fail();
-    if (!(written && closed)) std::filesystem::remove(tmp, ignored);
-    CROSSWIND_REQUIRE(written && closed, "cannot write '{}': writing the temporary file '{}' failed (disk full?)", path,
-                      tmp);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) std::filesystem::remove(tmp, ignored);
-  CROSSWIND_REQUIRE(!ec, "cannot write '{}': renaming '{}' onto it failed: {}", path, tmp, ec.message());
 }
 
 inline bool valid_array_name(const std::string& name) {
@@ -239,7 +205,7 @@ inline void write_vtr(const std::string& path, const std::array<std::vector<doub
   }
   header += "      </Coordinates>\n    </Piece>\n  </RectilinearGrid>\n  <AppendedData encoding=\"raw\">\n   _";
 
-  detail::write_file_atomically(path, [&](std::ostream& out) {
+  io::write_file_atomically(path, [&](std::ostream& out) {
     out << header;
     for (const auto& array : arrays) {
       const std::vector<double> values = array.values();
