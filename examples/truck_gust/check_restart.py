@@ -17,6 +17,8 @@ The kills are real SIGKILLs from outside at whatever instruction the process is 
 conditions only say when. Then: every CSV, .pvd and summary.md is byte-identical to the
 reference, and the snapshot and slice files are the same set. A --restart of the finished
 run changes nothing, and one whose case.toml was edited is refused with a message.
+Last, a full disk (a file size limit): a clear message, whole CSV rows, no stray .tmp, and
+a restart with space again ends byte-identical to the reference.
 """
 import filecmp
 import os
@@ -130,6 +132,42 @@ text = open(os.path.join(run, "case.toml")).read().replace("duration = 6.0", "du
 open(os.path.join(run, "case.toml"), "w").write(text)
 r = subprocess.run([exe, "--restart", run, "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 check(r.returncode == 1 and "belongs to another case" in r.stdout, "a restart with an edited case.toml is refused")
+
+# A full disk: the same run with a 150 kB file size limit (RLIMIT_FSIZE with SIGXFSZ
+# ignored fails a write with EFBIG just as a full disk fails it with ENOSPC). The LES
+# variant must stop with a message naming the file, the other variant still runs, every
+# CSV holds whole rows and no temporary file is left; restarted without the limit, the run
+# ends with outputs byte-identical to the reference.
+full = os.path.join(work, "full")
+
+
+def limit_file_size():
+    import resource
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (150000, resource.RLIM_INFINITY))
+
+
+r = subprocess.run([exe] + base + ["--out", full, "--checkpoint-interval", "0.5"], preexec_fn=limit_file_size,
+                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+check(r.returncode == 2, "under the size limit the run reports a failed variant (rc %d)" % r.returncode)
+check("coupled: cannot write" in r.stdout and "File too large" in r.stdout and "checkpoints/coupled." in r.stdout,
+      "the failure names the file and the reason: %s" % [l for l in r.stdout.splitlines() if "cannot write" in l][:1])
+for name in sorted(os.listdir(full)):
+    if name.endswith(".csv"):
+        text = open(os.path.join(full, name), "rb").read()
+        check(text.endswith(b"\n"), "%s (%d bytes) ends in a whole row" % (name, len(text)))
+leftovers = [os.path.join(d, f) for d, _, files in os.walk(full) for f in files if f.endswith(".tmp")]
+check(leftovers == [], "no temporary file left (%s)" % leftovers)
+check(filecmp.cmp(os.path.join(ref, "quasi-steady.csv"), os.path.join(full, "quasi-steady.csv"), shallow=False),
+      "the variant after the failed one still runs (quasi-steady.csv as the reference)")
+r = subprocess.run([exe, "--restart", full, "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+# (The LES checkpoint, 1.4 MB, is the first file to pass the limit, so the LES variant
+# starts over; the unit test WriteFailure.CsvKeepsWholeRowsAndSaysWhy fails a CSV itself.)
+check(r.returncode == 0 and "coupled: no valid checkpoint" in r.stdout and "quasi-steady: finished before" in r.stdout,
+      "the restart with space again finishes, keeping the finished variant")
+for name in names:
+    check(filecmp.cmp(os.path.join(ref, name), os.path.join(full, name), shallow=False),
+          "after the full disk: %s is byte-identical" % name)
 
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)
