@@ -342,11 +342,16 @@ int main(int argc, char** argv) {
     auto step = [&]() {
       const cw::flow::StepStatus status = flow.step(exec, dt, forcing);
       forcing.extend_pressure(exec, flow.fields().p);
+      // The blow-up guard: local_cfl's one reduction also trips on a value that is not finite.
       const double cfl = flow.local_cfl(exec, dt);
-      CROSSWIND_REQUIRE(std::isfinite(cfl) && cfl <= k.les.cfl_limit,
-                        "yaw sweep: the CFL number reached {:.3g} at flow time {} s (limit les.cfl_limit = {}); lower "
-                        "les.dt (now {} s) or refine less",
-                        cfl, flow.time(), k.les.cfl_limit, dt);
+      if (!(cfl <= k.les.cfl_limit)) {
+        const auto d = flow.diagnose(dt);
+        const std::string what = d.quantity == "CFL" ? fmt::format("the CFL number reached {:.3g} (limit les.cfl_limit = {})",
+                                                                   cfl, k.les.cfl_limit)
+                                                     : fmt::format("the flow blew up: {} = {}", d.quantity, d.value);
+        throw cw::Error(fmt::format("yaw sweep: {} in flow step {} (flow time {} s) {}; lower les.dt (now {} s) or refine less",
+                                    what, flow.steps(), flow.time(), d.where(), dt));
+      }
       return status;
     };
 
