@@ -1,7 +1,10 @@
 // crosswind_case: sets up a flow from a TOML case file and runs it (docs/cases.md). Usage:
-//   crosswind_case CASE.toml [--set key=value]... [--out DIR] [--print-case] [--quiet]
+//   crosswind_case CASE.toml [--set key=value]... [--out DIR] [--checkpoint-interval T] [--print-case] [--quiet]
+//   crosswind_case --restart DIR [--checkpoint-interval T] [--quiet]
 // Exit codes: 0 done; 1 bad input (one message naming the key, file or option); 2 the run
-// failed (a flow that is no longer finite, naming the step and time; outputs so far kept).
+// failed (the blow-up guard, naming the step, time, quantity and cell; outputs so far and
+// the checkpoints kept).
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +18,8 @@
 #include <crosswind/core/log.hpp>
 #include <crosswind/coupling/flow_case.hpp>
 #include <crosswind/coupling/flow_run_monitor.hpp>
+#include <crosswind/io/atomic_file.hpp>
+#include <crosswind/io/checkpoint.hpp>
 
 #include "../common/driver_options.hpp"
 #include "runners.hpp"
@@ -24,19 +29,44 @@ namespace cw = crosswind;
 namespace {
 
 const char* usage =
-    "usage: crosswind_case CASE.toml [--set key=value]... [--out DIR] [--print-case] [--quiet]\n"
+    "usage: crosswind_case CASE.toml [--set key=value]... [--out DIR] [--checkpoint-interval T] [--print-case] [--quiet]\n"
+    "       crosswind_case --restart DIR [--checkpoint-interval T] [--quiet]\n"
     "  --set key=value  changes one key of the case (TOML value; a bare word is a string)\n"
     "  --out DIR        the outputs' folder (default out/<case file stem>)\n"
+    "  --checkpoint-interval T  writes a checkpoint every T simulated seconds into DIR/checkpoints\n"
+    "  --restart DIR    continues the run in DIR from its newest valid checkpoint, as it was set up\n"
     "  --print-case     prints the whole configuration (every key) and exits; without a case\n"
     "                   file, the embedded default, which is also the schema\n"
     "  --quiet          no progress display\n"
     "  the schema and the example cases: docs/cases.md\n";
 
-using Options = cw::examples::DriverOptions;
+struct Options : cw::examples::DriverOptions {
+  double checkpoint_interval = 0.0;  ///< simulated seconds; 0: no checkpoints
+  std::string restart;               ///< the output folder of the run to continue
+};
 
 Options parse(int argc, char** argv) {
-  const Options o = cw::examples::parse_driver_options(argc, argv, usage, Options{});
-  if (o.case_file.empty() && !o.print_case) throw cw::Error(fmt::format("no case file given\n{}", usage));
+  Options o;
+  static_cast<cw::examples::DriverOptions&>(o) = cw::examples::parse_driver_options(
+      argc, argv, usage, cw::examples::DriverOptions{}, [&](const std::string& a, const auto& value) {
+        if (a == "--checkpoint-interval") {
+          const std::string v = value();
+          char* end = nullptr;
+          o.checkpoint_interval = std::strtod(v.c_str(), &end);
+          if (end == v.c_str() || *end != '\0' || !(o.checkpoint_interval > 0.0) || !std::isfinite(o.checkpoint_interval))
+            throw cw::Error(fmt::format("--checkpoint-interval expects a positive number of simulated seconds, got '{}'", v));
+        } else if (a == "--restart") {
+          o.restart = value();
+        } else {
+          return false;
+        }
+        return true;
+      });
+  if (!o.restart.empty() && (!o.case_file.empty() || !o.sets.empty() || !o.out.empty()))
+    throw cw::Error(fmt::format("--restart {} continues that run as it was set up: it takes no case file, --set or --out",
+                                o.restart));
+  if (o.restart.empty() && o.case_file.empty() && !o.print_case)
+    throw cw::Error(fmt::format("no case file given\n{}", usage));
   return o;
 }
 
@@ -52,6 +82,37 @@ cw::coupling::FlowRunResult run(const cw::coupling::FlowCase& k, const cw::coupl
   return crosswind_case::run_central2(k, o);
 }
 
+// What a restart needs besides the case (DIR/case.toml): DIR/checkpoints/run.ckpt, a
+// checkpoint file (header, case hash, checksum) of its own.
+struct RunRecord {
+  std::string stem, sources, base_dir;
+  double checkpoint_interval = 0.0;
+};
+const char* run_record_tag = "run";
+
+void write_run_record(const std::string& folder, std::uint64_t hash, const RunRecord& r) {
+  cw::io::CheckpointWriter w;
+  w.put(r.stem);
+  w.put(r.sources);
+  w.put(r.base_dir);
+  w.put(r.checkpoint_interval);
+  std::filesystem::create_directories(folder);
+  cw::io::write_checkpoint(folder + "/run.ckpt", {hash, 0, 0.0, run_record_tag}, w);
+}
+
+RunRecord read_run_record(const std::string& folder, std::uint64_t hash) {
+  const std::string path = folder + "/run.ckpt";
+  CROSSWIND_REQUIRE(std::filesystem::exists(path),
+                    "--restart: {} is missing: the run wrote no checkpoints (start it with --checkpoint-interval)", path);
+  cw::io::CheckpointReader in = cw::io::read_checkpoint(path, hash, run_record_tag);
+  RunRecord r;
+  in.get(r.stem);
+  in.get(r.sources);
+  in.get(r.base_dir);
+  in.get(r.checkpoint_interval);
+  return r;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -59,38 +120,62 @@ int main(int argc, char** argv) {
   // prints its start-up warnings on stdout).
   std::optional<Kokkos::ScopeGuard> kokkos;
   try {
-    const Options o = parse(argc, argv);
+    Options o = parse(argc, argv);
     const std::string schema = cw::coupling::default_flow_case_toml();
     cw::io::CaseConfig config(schema);
-    if (!o.case_file.empty()) {
-      if (!std::ifstream(o.case_file)) throw cw::Error(fmt::format("cannot read the case file '{}'", o.case_file));
-      config.merge_file(o.case_file);
+    const bool restart = !o.restart.empty();
+    RunRecord record;
+    std::string out_dir;
+    if (restart) {
+      // The case the run wrote (every key resolved; the hash is of its dump, which reads
+      // back to itself) and the record of how it was started.
+      out_dir = o.restart;
+      const std::string case_file = out_dir + "/case.toml";
+      CROSSWIND_REQUIRE(std::filesystem::exists(case_file), "--restart {}: there is no run there (no {})", out_dir,
+                        case_file);
+      config.merge_file(case_file);
+      record = read_run_record(out_dir + "/checkpoints", cw::io::text_hash(config.dump()));
+      config.set_base_dir(record.base_dir);
+      if (o.checkpoint_interval == 0.0) o.checkpoint_interval = record.checkpoint_interval;
+    } else {
+      if (!o.case_file.empty()) {
+        if (!std::ifstream(o.case_file)) throw cw::Error(fmt::format("cannot read the case file '{}'", o.case_file));
+        config.merge_file(o.case_file);
+      }
+      for (const auto& s : o.sets) config.set(s);
+      record.stem = std::filesystem::path(o.case_file).stem().string();
+      record.sources = fmt::format("{}", fmt::join(config.sources(), " + "));
+      record.base_dir = config.base_dir();
+      record.checkpoint_interval = o.checkpoint_interval;
+      out_dir = o.out.empty() ? "out/" + record.stem : o.out;
     }
-    for (const auto& s : o.sets) config.set(s);
     const cw::coupling::FlowCase k = cw::coupling::read_flow_case(config);
     if (o.print_case) {  // the schema with its comments when nothing was changed
-      fmt::print("{}\n", o.case_file.empty() && o.sets.empty() ? schema : config.dump());
+      fmt::print("{}\n", o.case_file.empty() && o.sets.empty() && !restart ? schema : config.dump());
       return 0;
     }
     cw::coupling::FlowRunOptions run_options;
-    run_options.stem = std::filesystem::path(o.case_file).stem().string();
-    run_options.out_dir = o.out.empty() ? "out/" + run_options.stem : o.out;
+    run_options.stem = record.stem;
+    run_options.out_dir = out_dir;
     run_options.quiet = o.quiet;
+    run_options.checkpoint_interval = o.checkpoint_interval;
+    run_options.restart = restart;
+    run_options.case_hash = cw::io::text_hash(config.dump());
     if (o.quiet) cw::log::threshold() = cw::log::Level::warning;
-    std::filesystem::create_directories(run_options.out_dir);
-    {
-      std::ofstream toml(run_options.out_dir + "/case.toml");
-      toml << "# Resolved from " << fmt::format("{}", fmt::join(config.sources(), " + ")) << "\n" << config.dump();
-      if (!toml) throw cw::Error(fmt::format("cannot write {}/case.toml", run_options.out_dir));
+    if (!restart) {
+      std::filesystem::create_directories(out_dir);
+      // A new run in an old folder: the old checkpoints describe outputs about to be replaced.
+      std::filesystem::remove_all(out_dir + "/checkpoints");
+      cw::io::write_text_atomically(out_dir + "/case.toml", "# Resolved from " + record.sources + "\n" + config.dump());
+      if (o.checkpoint_interval > 0.0) write_run_record(out_dir + "/checkpoints", run_options.case_hash, record);
     }
     kokkos.emplace(argc, argv);
-    cw::log::info("{}: {} x {} x {} cells, scheme {}, sgs {}, t_end {} s; outputs in {}/", o.case_file,
-                  k.axes[0].cells, k.axes[1].cells, k.axes[2].cells, k.convection_name, k.sgs_name, k.t_end,
-                  run_options.out_dir);
+    cw::log::info("{}: {} x {} x {} cells, scheme {}, sgs {}, t_end {} s; outputs in {}/", restart ? out_dir + "/case.toml" : o.case_file,
+                  k.axes[0].cells, k.axes[1].cells, k.axes[2].cells, k.convection_name, k.sgs_name, k.t_end, out_dir);
     const cw::coupling::FlowRunResult r = run(k, run_options);
-    fmt::print("{}\n", cw::coupling::flow_run_summary(k, r, run_options.out_dir));
+    fmt::print("{}\n", cw::coupling::flow_run_summary(k, r, out_dir));
     if (!r.ok) {
-      cw::log::error("the run failed at {}; the outputs so far are in {}/", r.failure, run_options.out_dir);
+      cw::log::error("the run failed at {}; the outputs so far are in {}/", r.failure, out_dir);
       return 2;
     }
     return 0;

@@ -36,14 +36,40 @@ if(TARGET crosswind_case)
                    "-DEXPECT=case key 'scheme.convection': unknown value \"quick\" \\(expected \"central2\", \"upwind1\", \"blended\", \"kawamura_kuwahara3\" or \"zoned\"\\)"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
   set_tests_properties(smoke.crosswind_case_bad_scheme_message PROPERTIES LABELS smoke)
-  # A run that blows up: exit code 2, the step and time named, the history so far kept.
+  # A run that blows up: exit code 2; the blow-up guard (time.cfl_limit, default 1) stops
+  # the first step, naming the step, time, cell and position, and snapshots the flow.
   add_test(NAME smoke.crosswind_case_reports_blow_up
            COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=2
                    "-DARGS=${PROJECT_SOURCE_DIR}/examples/cases/taylor_green_periodic.toml;--quiet;--set;time.dt=2.0;--set;time.t_end=200.0;--out;${CMAKE_CURRENT_BINARY_DIR}/blow-up"
-                   "-DEXPECT=the run failed at step [0-9]+ \\(t = [0-9.e+]+ s\\): the flow is no longer finite"
-                   "-DKEPT=${CMAKE_CURRENT_BINARY_DIR}/blow-up/history.csv"
+                   "-DEXPECT=the run failed at step 1 \\(t = 2 s\\): the CFL number reached [0-9.]+ \\(limit time.cfl_limit = 1\\) in cell \\([0-9]+, [0-9]+, [0-9]+\\) at \\(x, y, z\\) = \\([-0-9., ]+\\).* the flow as it failed: .*taylor_green_periodic_failed_000001.vtr"
+                   "-DKEPT=${CMAKE_CURRENT_BINARY_DIR}/blow-up/vtk/taylor_green_periodic_failed_000001.vtr"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
-  set_tests_properties(smoke.crosswind_case_reports_blow_up PROPERTIES LABELS smoke TIMEOUT 60)
+  # With the guard's limit out of reach, the kinetic-energy check is the fallback: the
+  # flow no longer finite, the history so far kept.
+  add_test(NAME smoke.crosswind_case_reports_non_finite
+           COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=2
+                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/cases/taylor_green_periodic.toml;--quiet;--set;time.dt=2.0;--set;time.t_end=200.0;--set;time.cfl_limit=1e250;--out;${CMAKE_CURRENT_BINARY_DIR}/non-finite"
+                   "-DEXPECT=the run failed at step [0-9]+ \\(t = [0-9.e+]+ s\\): the (flow is no longer finite|flow blew up: (u|v|w|p|nu_t) = )"
+                   "-DKEPT=${CMAKE_CURRENT_BINARY_DIR}/non-finite/history.csv"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
+  set_tests_properties(smoke.crosswind_case_reports_blow_up smoke.crosswind_case_reports_non_finite
+                       PROPERTIES LABELS smoke TIMEOUT 60)
+  # The blow-up guard in a run with checkpoints: a CFL limit the cavity passes at step 27;
+  # the message, the snapshot of the failed flow, the checkpoints kept, a restart that
+  # meets the same failure.
+  add_test(NAME smoke.crosswind_case_blow_up_guard
+           COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>"
+                   "-DCASE=${PROJECT_SOURCE_DIR}/examples/cases/cavity_re100.toml"
+                   "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/blow-up-guard"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/check_blow_up.cmake")
+  set_tests_properties(smoke.crosswind_case_blow_up_guard PROPERTIES LABELS smoke TIMEOUT 60)
+  # Killed with SIGKILL at five points and restarted each time (one past a corrupted, one
+  # past a truncated checkpoint): every output but timing.csv is byte-identical to an
+  # uninterrupted run's.
+  add_test(NAME smoke.crosswind_case_restart_is_bitwise
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py" "$<TARGET_FILE:crosswind_case>"
+                   "${PROJECT_SOURCE_DIR}/examples/cases" "${CMAKE_CURRENT_BINARY_DIR}/restart")
+  set_tests_properties(smoke.crosswind_case_restart_is_bitwise PROPERTIES LABELS smoke TIMEOUT 120)
   # Bodies ([[body]]): exit code 1 and the message naming the body, passed through from the
   # forcing (a body outside the domain) or from the schema (an unknown kind, a missing STL).
   set(cyl_case "${PROJECT_SOURCE_DIR}/examples/cases/cylinder_re40.toml")

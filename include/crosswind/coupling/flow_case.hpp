@@ -106,6 +106,7 @@ struct FlowCase {
   double dt = 0.0;                  ///< fixed step [s]; 0: from the CFL number
   double cfl = 0.5;                 ///< CFL number when dt = 0
   double max_dt = 0.0;              ///< upper bound of the CFL step [s]; 0: none
+  double cfl_limit = 1.0;           ///< blow-up guard: a step whose local CFL number exceeds it stops the run
   int max_steps = 0;                ///< stop after this many steps; 0: no limit
   double steady_tolerance = 0.0;    ///< stop when max |Δu|/Δt falls below [m/s²]; 0: off
   double steady_check_interval = 1.0;  ///< simulated time between steady-state checks [s]
@@ -244,6 +245,7 @@ inline std::vector<FlowField> flow_fields(FlowCase& k) {
       {"time.dt", &k.dt, "fixed time step [s]; 0: from time.cfl every step"},
       {"time.cfl", &k.cfl, "CFL number (convective and viscous) when dt = 0"},
       {"time.max_dt", &k.max_dt, "upper bound of the CFL time step [s]; 0: none"},
+      {"time.cfl_limit", &k.cfl_limit, "blow-up guard: a step whose largest local CFL number exceeds it stops the run"},
       {"time.max_steps", &k.max_steps, "stop after this many steps; 0: no limit"},
       {"time.steady_tolerance", &k.steady_tolerance, "stop when max |du|/dt over u, v, w is below it [m/s^2]; 0: off"},
       {"time.steady_check_interval", &k.steady_check_interval, "simulated time between steady-state checks [s]"},
@@ -539,6 +541,8 @@ inline FlowCase read_flow_case(const io::CaseConfig& c) {
   check(k.dt > 0.0 || (std::isfinite(k.cfl) && k.cfl > 0.0),
         "case key 'time.cfl' must be positive when time.dt is 0, got {}", k.cfl);
   check(k.max_dt >= 0.0, "case key 'time.max_dt' must be >= 0 (0: no bound), got {}", k.max_dt);
+  check(std::isfinite(k.cfl_limit) && k.cfl_limit > 0.0, "case key 'time.cfl_limit' must be positive, got {}",
+        k.cfl_limit);
   check(k.max_steps >= 0, "case key 'time.max_steps' must be >= 0 (0: no limit), got {}", k.max_steps);
   check(k.steady_tolerance >= 0.0, "case key 'time.steady_tolerance' must be >= 0 (0: off), got {}", k.steady_tolerance);
   check(k.steady_check_interval > 0.0, "case key 'time.steady_check_interval' must be positive, got {}",

@@ -20,6 +20,13 @@
 /// surface of the body (body/surface_mesher.hpp) at the finest cell width of the grid near
 /// it (at least 1/200 of the body's extent).
 ///
+/// Checkpoints (run_flow_case): `save_state` writes each body's CSV length, .pvd entries and
+/// forcing state (ibm::DirectForcing::save_state: pose, last loads, momentum of the forced
+/// points) and the last step recorded; constructed with a checkpoint reader, the bodies
+/// continue from it. Their distance fields are not saved: the forcing's are recomputed from
+/// the restored pose at its next call, and the wall distance the SGS model reads is the
+/// solver's (LesSolver::save_state writes it).
+///
 /// It depends on the memory space only, not on the solver's policies (compiled once per
 /// translation unit of the case runner).
 
@@ -42,6 +49,7 @@
 #include <crosswind/grid/staggered_fields.hpp>
 #include <crosswind/ibm/direct_forcing.hpp>
 #include <crosswind/ibm/surface_loads.hpp>
+#include <crosswind/io/checkpoint.hpp>
 #include <crosswind/io/csv.hpp>
 #include <crosswind/io/pvd_collection.hpp>
 
@@ -57,7 +65,14 @@ public:
   using field_type = grid::Field<double, MemorySpace>;
 
   /// Builds the forcings (errors, e.g. a body outside the domain, name the body).
-  CaseBodies(const FlowCase& k, const grid_type& grid, const std::string& out_dir) : specs_(k.bodies) {
+  /// \param resume a checkpoint to continue from, at the bodies' part of it (read here)
+  CaseBodies(const FlowCase& k, const grid_type& grid, const std::string& out_dir, io::CheckpointReader* resume = nullptr)
+      : specs_(k.bodies) {
+    if (resume) {
+      const auto n = resume->get<std::uint64_t>();
+      CROSSWIND_REQUIRE(n == specs_.size(), "{}: the checkpoint has {} bodies, the case {}", resume->origin(), n,
+                        specs_.size());
+    }
     for (std::size_t i = 0; i < specs_.size(); ++i) {
       const BodySpec& s = specs_[i];
       try {
@@ -99,8 +114,38 @@ public:
       std::vector<std::string> names{"t", "fx", "fy", "fz", "mx", "my", "mz"};
       if (loads_.back()) names.insert(names.end(), {"fx_surface", "fy_surface", "fz_surface"});
       if (s.has_coefficients()) names.insert(names.end(), {"cx", "cy", "cz"});
-      csv_.push_back(std::make_unique<io::CsvWriter>(out_dir + "/body_" + s.name + ".csv", names));
+      const std::string csv = out_dir + "/body_" + s.name + ".csv";
+      if (!resume) {
+        csv_.push_back(std::make_unique<io::CsvWriter>(csv, names));
+        continue;
+      }
+      csv_.push_back(std::make_unique<io::CsvWriter>(csv, names, 10, resume->get<std::uint64_t>()));
+      std::vector<io::PvdCollection::Entry> entries(resume->get<std::uint64_t>());
+      for (auto& e : entries) {
+        resume->get(e.time);
+        resume->get(e.file);
+      }
+      pvd_.back()->assign(std::move(entries));
+      forcings_.back().restore_state(*resume);
     }
+    if (resume) resume->get(last_recorded_);
+  }
+
+  /// Writes each body's CSV length, .pvd entries and forcing state, then the last step
+  /// recorded, in the order the resuming constructor reads them.
+  void save_state(io::CheckpointWriter& out) const {
+    out.put(static_cast<std::uint64_t>(forcings_.size()));
+    for (std::size_t i = 0; i < forcings_.size(); ++i) {
+      out.put(csv_[i]->bytes());
+      const auto& entries = pvd_[i]->entries();
+      out.put(static_cast<std::uint64_t>(entries.size()));
+      for (const auto& e : entries) {
+        out.put(e.time);
+        out.put(e.file);
+      }
+      forcings_[i].save_state(out);
+    }
+    out.put(last_recorded_);
   }
 
   bool empty() const { return forcings_.empty(); }

@@ -13,6 +13,7 @@
 #include <exception>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <Kokkos_Core.hpp>
 
@@ -30,6 +31,7 @@
 #include <crosswind/flow/sgs/smagorinsky.hpp>
 #include <crosswind/flow/sgs/wale.hpp>
 #include <crosswind/flow/taylor_green.hpp>
+#include <crosswind/io/checkpoint.hpp>
 
 namespace crosswind::coupling {
 
@@ -110,9 +112,27 @@ void set_initial_field(Solver& s, const FlowCase& k) {
                  [v](double, double, double) { return v[2]; });
 }
 
+/// The tag of a flow case run's checkpoints: <out_dir>/checkpoints/flow.<step>.ckpt.
+inline constexpr const char* flow_checkpoint_tag = "flow";
+
 /// \brief Runs the case with LesSolver<Convection, Sgs, FlowCaseInflow> and writes its
-/// outputs (flow_run_monitor.hpp). A flow that stops being finite ends the run with
-/// `ok = false` and the outputs so far; errors in the input throw crosswind::Error.
+/// outputs (flow_run_monitor.hpp). Errors in the input throw crosswind::Error; a run that
+/// fails ends with `ok = false` and the outputs so far.
+///
+/// Blow-up guard: after every step one reduction, LesSolver::local_cfl, which a value that
+/// is not finite also trips; a step whose local CFL number exceeds time.cfl_limit stops the
+/// run with a failure naming the step, the time, the quantity (u, v, w, p, nu_t or CFL),
+/// the cell and its position (LesSolver::diagnose), after writing the flow as it failed
+/// into vtk/<stem>_failed_<step>.vtr. The checkpoints, all of good steps, stay.
+///
+/// Checkpoints (options.checkpoint_interval > 0): every checkpoint_interval of simulated
+/// time, and once after the last step (before the final outputs), into
+/// <out_dir>/checkpoints (io::CheckpointFolder, the newest two kept). The payload: the
+/// monitor's state (FlowRunMonitor::save_state), the bodies' (CaseBodies::save_state), the
+/// solver's (LesSolver::save_state). options.restart continues from the newest valid one
+/// (one refused is named in the log, and the one before it tried); with none, the run
+/// starts from the beginning. The continued run writes the same bytes as an uninterrupted
+/// one (same build, same thread count).
 template <class Convection, class Sgs>
 FlowRunResult run_flow_case(const FlowCase& k, const Convection& scheme, const Sgs& model,
                             const FlowRunOptions& options) {
@@ -126,9 +146,22 @@ FlowRunResult run_flow_case(const FlowCase& k, const Convection& scheme, const S
   Solver s(grid, k.boundary, params, scheme, model, k.inflow());
   set_initial_field(s, k);
 
-  FlowRunMonitor<Memory> monitor(k, grid, options);
+  const io::CheckpointFolder checkpoints(options.out_dir + "/checkpoints", flow_checkpoint_tag, options.case_hash);
+  std::optional<io::CheckpointReader> resume;
+  if (options.restart) {
+    auto found = checkpoints.newest_valid([](const std::string& why) { log::warning("{}; trying the one before it", why); });
+    if (found.found) {
+      log::info("continuing from the checkpoint of step {} (t = {} s)", found.header.step, found.header.time);
+      resume.emplace(std::move(found.reader));
+    } else {
+      log::warning("no valid checkpoint in {}: the run starts from the beginning", checkpoints.folder());
+    }
+  }
+  io::CheckpointReader* from = resume ? &*resume : nullptr;
+
+  FlowRunMonitor<Memory> monitor(k, grid, options, from);
   // The immersed bodies ([[body]]), one forcing for all; none: it does nothing.
-  CaseBodies<Memory> bodies(k, grid, options.out_dir);
+  CaseBodies<Memory> bodies(k, grid, options.out_dir, from);
   // SGS models with wall damping see the bodies' walls too (refreshed every step when a body moves).
   typename Solver::field_type box_wall, wall;
   if constexpr (Sgs::needs_wall_distance) {
@@ -141,8 +174,29 @@ FlowRunResult run_flow_case(const FlowCase& k, const Convection& scheme, const S
       s.set_wall_distance(wall);
     }
   }
-  monitor.start(exec, s.fields(), s.kinetic_energy(exec));
-  if (monitor.snapshots() > 0) bodies.write_surfaces(exec, grid, s.fields(), k.nu, s.time(), s.steps(), options.out_dir);
+  double last_checkpoint = 0.0;
+  long checkpoint_step = -1;
+  if (resume) {
+    s.restore_state(*resume);  // the fields, and the wall distance the SGS model reads
+    CROSSWIND_REQUIRE(resume->at_end(), "{}: the checkpoint holds more than this build reads (another version?)",
+                      resume->origin());
+    resume.reset();
+    last_checkpoint = s.time();
+    checkpoint_step = s.steps();
+  } else {
+    monitor.start(exec, s.fields(), s.kinetic_energy(exec));
+    if (monitor.snapshots() > 0) bodies.write_surfaces(exec, grid, s.fields(), k.nu, s.time(), s.steps(), options.out_dir);
+  }
+  auto checkpoint = [&] {
+    io::CheckpointWriter w;
+    monitor.save_state(w);
+    bodies.save_state(w);
+    s.save_state(w);
+    checkpoints.write(s.steps(), s.time(), w);
+    last_checkpoint = s.time();
+    checkpoint_step = s.steps();
+  };
+  const bool checkpointing = options.checkpoint_interval > 0.0;
   while (monitor.running(s.time(), s.steps())) {
     const double stable = s.max_stable_dt(1.0);
     const double dt = monitor.next_dt(s.time(), stable);
@@ -160,14 +214,34 @@ FlowRunResult run_flow_case(const FlowCase& k, const Convection& scheme, const S
       monitor.fail(s.steps() + 1, s.time() + dt, e.what());
       break;
     }
+    // The blow-up guard: one reduction, which a value that is not finite also trips.
+    const double cfl = s.local_cfl(exec, dt);
+    if (!(cfl <= k.cfl_limit)) {
+      const auto d = s.diagnose(dt);
+      std::string why =
+          d.quantity != "CFL"
+              ? fmt::format("the flow blew up: {} = {} {}", d.quantity, d.value, d.where())
+              : fmt::format("the CFL number reached {:.3g} (limit time.cfl_limit = {}) {}", cfl, k.cfl_limit, d.where());
+      why += k.dt > 0.0 ? fmt::format("; lower time.dt (now {} s)", k.dt)
+                        : fmt::format("; lower time.cfl (now {}) or time.max_dt", k.cfl);
+      const std::string vtr = monitor.failure_snapshot(s.fields(), s.steps());
+      if (!vtr.empty()) why += fmt::format("; the flow as it failed: {}", vtr);
+      monitor.fail(s.steps(), s.time(), why);
+      break;
+    }
     bodies.record(exec, s.fields(), k.nu, s.steps(), k.history_interval);
     monitor.set_note(bodies.progress_note());
     const std::size_t snapshots = monitor.snapshots();
     const bool go = monitor.after_step(exec, s.time(), s.steps(), dt, dt / stable, st, s.kinetic_energy(exec), s.fields());
     if (monitor.snapshots() != snapshots) bodies.write_surfaces(exec, grid, s.fields(), k.nu, s.time(), s.steps(), options.out_dir);
     if (!go) break;
+    if (checkpointing && s.time() >= last_checkpoint + options.checkpoint_interval - 1e-9 * options.checkpoint_interval)
+      checkpoint();
   }
-  bodies.record(exec, s.fields(), k.nu, s.steps(), k.history_interval, true);
+  // The state after the last step, before the final outputs: a restart of a finished run
+  // writes those again, the same.
+  if (checkpointing && monitor.result().ok && checkpoint_step != s.steps()) checkpoint();
+  if (monitor.result().ok) bodies.record(exec, s.fields(), k.nu, s.steps(), k.history_interval, true);
   std::optional<flow::TaylorGreen> exact;
   if (k.has_exact_solution()) exact = flow::TaylorGreen{k.nu};
   const std::size_t snapshots = monitor.snapshots();

@@ -19,9 +19,18 @@
 ///                 and at the end (io/vtk_rectilinear_writer.hpp, io/pvd_collection.hpp)
 ///   line_<name>.csv   s, x, y, z, u, v, w, p along each line at the end
 ///   body_<name>.csv   each immersed body's loads (flow_case_forcing.hpp, written by run_flow_case)
-///   summary.csv   one row: steps, t, wall_seconds, kinetic_energy, max_divergence,
-///                 max_poisson_iterations, mean_poisson_iterations, steady, and, for a case
-///                 with an exact solution, velocity_error, pressure_error (written on success)
+///   summary.csv   one row: steps, t, kinetic_energy, max_divergence, max_poisson_iterations,
+///                 mean_poisson_iterations, steady, and, for a case with an exact solution,
+///                 velocity_error, pressure_error (written on success)
+///   timing.csv    one row: steps, first_step, wall_seconds: the wall time of this process,
+///                 which ran from first_step (0, or the checkpoint a restart continued from);
+///                 the one output that is not reproducible, so kept out of the others
+///   vtk/<stem>_failed_<step>.vtr   the flow of a step the blow-up guard stopped (run_flow_case)
+///
+/// Checkpoints (run_flow_case, io/checkpoint.hpp): `save_state` writes everything here that
+/// later outputs depend on (every CSV's length, the .pvd entries, the next output times, the
+/// accumulated results, the steady-state reference fields); a monitor constructed with a
+/// checkpoint reader continues from it, its CSVs cut back to the checkpoint's lengths.
 
 #include <algorithm>
 #include <cmath>
@@ -43,6 +52,7 @@
 #include <crosswind/grid/location.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
 #include <crosswind/grid/staggered_fields.hpp>
+#include <crosswind/io/checkpoint.hpp>
 #include <crosswind/io/csv.hpp>
 #include <crosswind/io/probes.hpp>
 #include <crosswind/io/pvd_collection.hpp>
@@ -55,6 +65,9 @@ struct FlowRunOptions {
   std::string out_dir = "out/flow_case";  ///< the outputs' folder (created if missing)
   std::string stem = "flow";             ///< names the .pvd and the snapshots
   bool quiet = false;                    ///< no progress display
+  double checkpoint_interval = 0.0;      ///< simulated time between checkpoints [s]; 0: none
+  bool restart = false;                  ///< continue from the newest valid checkpoint in out_dir/checkpoints
+  std::uint64_t case_hash = 0;           ///< io::text_hash of the resolved case (the checkpoints' header)
 };
 
 /// What a flow case run did.
@@ -63,7 +76,8 @@ struct FlowRunResult {
   std::string failure;          ///< why, naming the step and the time
   long steps = 0;
   double time = 0.0;            ///< simulated time reached [s]
-  double wall_seconds = 0.0;
+  double wall_seconds = 0.0;    ///< of this process (a restart: since it continued)
+  long first_step = 0;          ///< where this process began: 0, or a restart's checkpoint
   double kinetic_energy = 0.0;  ///< at the end [m⁵/s²]
   double max_divergence = 0.0;  ///< largest max |D u| after any step [1/s]
   int max_poisson_iterations = 0;
@@ -116,17 +130,111 @@ public:
   using fields_type = grid::StaggeredFields<double, MemorySpace>;
   using field_type = grid::Field<double, MemorySpace>;
 
-  FlowRunMonitor(const FlowCase& k, const grid_type& grid, const FlowRunOptions& options)
+  /// \param resume a checkpoint to continue from (at the monitor's part of it, which is
+  ///               read here); null: a new run, whose start() follows
+  FlowRunMonitor(const FlowCase& k, const grid_type& grid, const FlowRunOptions& options,
+                 io::CheckpointReader* resume = nullptr)
       : case_(k), grid_(grid), options_(options), progress_(k.t_end, !options.quiet, k.log_interval) {
     namespace fs = std::filesystem;
     fs::create_directories(options.out_dir);
-    history_ = std::make_unique<io::CsvWriter>(
-        file("history.csv"), std::vector<std::string>{"step", "t", "dt", "cfl", "poisson_iterations", "poisson_residual",
-                                                      "max_divergence", "kinetic_energy", "boundary_imbalance"});
-    if (!k.probes.empty()) probes_ = std::make_unique<io::ProbeRecorder<MemorySpace>>(grid, k.probes, file("probes.csv"));
+    const std::vector<std::string> history{"step", "t", "dt", "cfl", "poisson_iterations", "poisson_residual",
+                                           "max_divergence", "kinetic_energy", "boundary_imbalance"};
     if (k.vtk_interval > 0.0) {
       fs::create_directories(file("vtk"));
       pvd_ = std::make_unique<io::PvdCollection>(file(options.stem + ".pvd"));
+    }
+    if (!resume) {
+      history_ = std::make_unique<io::CsvWriter>(file("history.csv"), history);
+      if (!k.probes.empty()) probes_ = std::make_unique<io::ProbeRecorder<MemorySpace>>(grid, k.probes, file("probes.csv"));
+      return;
+    }
+    // The order of save_state.
+    io::CheckpointReader& in = *resume;
+    history_ = std::make_unique<io::CsvWriter>(file("history.csv"), history, 10, in.get<std::uint64_t>());
+    const bool probes = in.get<bool>();
+    CROSSWIND_REQUIRE(probes == !k.probes.empty(), "{}: the checkpoint {} probes, the case {}", in.origin(),
+                      probes ? "has" : "has no", probes ? "none" : "has");
+    if (probes)
+      probes_ = std::make_unique<io::ProbeRecorder<MemorySpace>>(grid, k.probes, file("probes.csv"), in.get<std::uint64_t>());
+    std::vector<io::PvdCollection::Entry> entries(in.get<std::uint64_t>());
+    for (auto& e : entries) {
+      in.get(e.time);
+      in.get(e.file);
+    }
+    CROSSWIND_REQUIRE(pvd_ || entries.empty(), "{}: the checkpoint has VTK snapshots, the case writes none", in.origin());
+    if (pvd_) pvd_->assign(std::move(entries));
+    in.get(next_probe_);
+    in.get(next_vtk_);
+    in.get(last_check_);
+    in.get(iterations_);
+    in.get(last_row_);
+    in.get(row_written_);
+    in.get(result_.steps);
+    in.get(result_.time);
+    in.get(result_.kinetic_energy);
+    in.get(result_.max_divergence);
+    in.get(result_.max_poisson_iterations);
+    in.get(result_.unconverged_solves);
+    in.get(result_.steady);
+    in.get(result_.steady_rate);
+    first_step_ = result_.steps;
+    const bool steady = in.get<bool>();
+    CROSSWIND_REQUIRE(steady == (k.steady_tolerance > 0.0), "{}: the checkpoint's steady-state check does not match the case's",
+                      in.origin());
+    if (steady) {
+      previous_[0] = grid::make_field<grid::FaceX, double>(grid, "coupling::FlowRunMonitor::previous_u");
+      previous_[1] = grid::make_field<grid::FaceY, double>(grid, "coupling::FlowRunMonitor::previous_v");
+      previous_[2] = grid::make_field<grid::FaceZ, double>(grid, "coupling::FlowRunMonitor::previous_w");
+      for (const field_type& q : previous_) io::get_view(in, q);
+    }
+  }
+
+  /// \brief Writes what the later outputs depend on, in the order the resuming constructor
+  /// reads it: the CSVs' lengths, the .pvd's entries, the next probe and snapshot times, the
+  /// last steady-state check and its reference fields, the pending history row, and the
+  /// accumulated results (not the wall time).
+  void save_state(io::CheckpointWriter& out) const {
+    out.put(history_->bytes());
+    out.put(static_cast<bool>(probes_));
+    if (probes_) out.put(probes_->bytes());
+    const std::vector<io::PvdCollection::Entry> none;
+    const auto& entries = pvd_ ? pvd_->entries() : none;
+    out.put(static_cast<std::uint64_t>(entries.size()));
+    for (const auto& e : entries) {
+      out.put(e.time);
+      out.put(e.file);
+    }
+    out.put(next_probe_);
+    out.put(next_vtk_);
+    out.put(last_check_);
+    out.put(iterations_);
+    out.put(last_row_);
+    out.put(row_written_);
+    out.put(result_.steps);
+    out.put(result_.time);
+    out.put(result_.kinetic_energy);
+    out.put(result_.max_divergence);
+    out.put(result_.max_poisson_iterations);
+    out.put(result_.unconverged_solves);
+    out.put(result_.steady);
+    out.put(result_.steady_rate);
+    const bool steady = case_.steady_tolerance > 0.0;
+    out.put(steady);
+    if (steady)
+      for (const field_type& q : previous_) io::put_view(out, q);
+  }
+
+  /// Writes vtk/<stem>_failed_<step>.vtr with the flow as it is (a failed step's, for
+  /// diagnosis; not in the .pvd); its path, or "" when it could not be written (said in the log).
+  std::string failure_snapshot(const fields_type& f, long steps) const noexcept {
+    const std::string path = file(fmt::format("vtk/{}_failed_{:06d}.vtr", options_.stem, steps));
+    try {
+      std::filesystem::create_directories(file("vtk"));
+      io::write_flow_vtr(path, grid_, f, {}, case_.vtk_precision);
+      return path;
+    } catch (const std::exception& e) {
+      log::error("{}: the diagnostic snapshot could not be written: {}", path, e.what());
+      return {};
     }
   }
 
@@ -175,8 +283,11 @@ public:
   bool after_step(const Exec& exec, double t, long steps, double dt, double cfl, const flow::StepStatus& st,
                   double kinetic_energy, const fields_type& f) {
     if (!std::isfinite(kinetic_energy) || !std::isfinite(st.max_divergence)) {
+      // A fallback: the blow-up guard of run_flow_case (time.cfl_limit) stops a run before this.
+      const std::string vtr = failure_snapshot(f, steps);
       fail(steps, t, fmt::format("the flow is no longer finite (kinetic energy {}, max divergence {}); lower the time "
-                                 "step or the CFL number", kinetic_energy, st.max_divergence));
+                                 "step or the CFL number{}", kinetic_energy, st.max_divergence,
+                                 vtr.empty() ? std::string() : "; the flow as it failed: " + vtr));
       return false;
     }
     last_row_ = {static_cast<double>(steps), t, dt, cfl, static_cast<double>(st.poisson.iterations),
@@ -239,22 +350,25 @@ public:
                        const std::optional<flow::TaylorGreen>& exact) {
     progress_.finish();
     result_.wall_seconds = progress_.elapsed();
+    result_.first_step = first_step_;
     result_.mean_poisson_iterations = steps > 0 ? static_cast<double>(iterations_) / static_cast<double>(steps) : 0.0;
     if (!result_.ok) return result_;
     if (!row_written_ && steps > 0) history_->row(last_row_);
     if (pvd_ && (pvd_->entries().empty() || pvd_->entries().back().time < t)) snapshot(f, t, steps);
     for (const LineSpec& line : case_.lines) write_line(exec, line, f);
-    std::vector<std::string> names{"steps", "t", "wall_seconds", "kinetic_energy", "max_divergence",
-                                   "max_poisson_iterations", "mean_poisson_iterations", "steady"};
-    std::vector<double> row{static_cast<double>(steps), t, result_.wall_seconds, result_.kinetic_energy,
-                            result_.max_divergence, static_cast<double>(result_.max_poisson_iterations),
-                            result_.mean_poisson_iterations, result_.steady ? 1.0 : 0.0};
+    std::vector<std::string> names{"steps", "t", "kinetic_energy", "max_divergence", "max_poisson_iterations",
+                                   "mean_poisson_iterations", "steady"};
+    std::vector<double> row{static_cast<double>(steps), t, result_.kinetic_energy, result_.max_divergence,
+                            static_cast<double>(result_.max_poisson_iterations), result_.mean_poisson_iterations,
+                            result_.steady ? 1.0 : 0.0};
     if (exact) {
       exact_errors(exec, f, *exact, t);
       names.insert(names.end(), {"velocity_error", "pressure_error"});
       row.insert(row.end(), {result_.velocity_error, result_.pressure_error});
     }
     io::CsvWriter(file("summary.csv"), names).row(row);
+    io::CsvWriter(file("timing.csv"), {"steps", "first_step", "wall_seconds"})
+        .row({static_cast<double>(steps), static_cast<double>(first_step_), result_.wall_seconds});
     return result_;
   }
 
@@ -362,14 +476,17 @@ private:
   bool row_written_ = true;
   double next_probe_ = 0.0, next_vtk_ = 0.0, last_check_ = 0.0;
   long iterations_ = 0;
+  long first_step_ = 0;  // where this process began (a restart's checkpoint)
   std::string note_;
   FlowRunResult result_;
 };
 
 /// The summary printed at the end of a run.
 inline std::string flow_run_summary(const FlowCase& k, const FlowRunResult& r, const std::string& out_dir) {
-  std::string s = fmt::format("{} steps to t = {:.6g} s in {} ({:.3g} steps/s); scheme {}, sgs {}\n", r.steps, r.time,
-                              Progress::duration(r.wall_seconds), r.wall_seconds > 0 ? r.steps / r.wall_seconds : 0.0,
+  const long taken = r.steps - r.first_step;
+  std::string s = fmt::format("{} steps to t = {:.6g} s{} in {} ({:.3g} steps/s); scheme {}, sgs {}\n", r.steps, r.time,
+                              r.first_step > 0 ? fmt::format(" (continued from step {})", r.first_step) : std::string(),
+                              Progress::duration(r.wall_seconds), r.wall_seconds > 0 ? taken / r.wall_seconds : 0.0,
                               k.convection_name, k.sgs_name);
   s += fmt::format("  kinetic energy {:.6g} m^5/s^2, worst max |div u| {:.3g} 1/s, Poisson iterations mean {:.2f} max {}",
                    r.kinetic_energy, r.max_divergence, r.mean_poisson_iterations, r.max_poisson_iterations);

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -215,8 +216,15 @@ public:
   /// \param csv_path the time series to create (an existing file is overwritten)
   ProbeRecorder(const grid::RectilinearGrid<MemorySpace>& grid, std::vector<Probe> probes, const std::string& csv_path)
       : set_(grid, std::move(probes)), csv_(std::make_unique<CsvWriter>(csv_path, set_.csv_columns())) {}
+  /// Continues the time series a recorder wrote, cut back to its first `resume_at` bytes
+  /// (a checkpoint's `bytes()`; CsvWriter's resume constructor).
+  ProbeRecorder(const grid::RectilinearGrid<MemorySpace>& grid, std::vector<Probe> probes, const std::string& csv_path,
+                std::uint64_t resume_at)
+      : set_(grid, std::move(probes)), csv_(std::make_unique<CsvWriter>(csv_path, set_.csv_columns(), 10, resume_at)) {}
 
   const ProbeSet<MemorySpace>& probes() const { return set_; }
+  /// Bytes of whole rows in the CSV file (CsvWriter::bytes).
+  std::uint64_t bytes() const { return csv_->bytes(); }
 
   /// Samples every probe (blocks, see ProbeSet::sample) and appends the row t, values.
   template <class Exec, class Scalar>
