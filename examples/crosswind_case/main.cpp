@@ -145,7 +145,8 @@ int main(int argc, char** argv) {
       for (const auto& s : o.sets) config.set(s);
       record.stem = std::filesystem::path(o.case_file).stem().string();
       record.sources = fmt::format("{}", fmt::join(config.sources(), " + "));
-      record.base_dir = config.base_dir();
+      // Absolute, so that a restart from another working directory finds the case's files.
+      record.base_dir = std::filesystem::absolute(config.base_dir()).lexically_normal().string();
       record.checkpoint_interval = o.checkpoint_interval;
       out_dir = o.out.empty() ? "out/" + record.stem : o.out;
     }

@@ -4,7 +4,7 @@ files as one uninterrupted run, byte for byte (issue 6: checkpoint and restart l
 
     check_restart.py CROSSWIND_CASE CASES_DIR WORK_DIR
 
-The case: examples/cases/cylinder_re40.toml on a coarser grid (80 x 64 x 2) to t = 3 s,
+The case: examples/cases/cylinder_re40.toml on a coarser grid (64 x 48 x 2, about 200 steps) to t = 3 s,
 with the Smagorinsky-Van Driest model (the wall distance of the bodies), a second body, a
 sphere that moves (its pose and wall distance change every step), history rows every 3
 steps (a pending last row), probes, VTK snapshots with the sphere's surface (.vtr, .vtp and
@@ -37,7 +37,7 @@ shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 ref, run = os.path.join(work, "reference"), os.path.join(work, "killed")
 sets = [
-    "grid.x.cells=80", "grid.y.cells=64", "time.t_end=3.0", "scheme.sgs=smagorinsky_van_driest",
+    "grid.x.cells=64", "grid.y.cells=48", "time.t_end=3.0", "scheme.sgs=smagorinsky_van_driest",
     "output.history_interval=3", "output.vtk_interval=1.0", 'output.probe_names=["wake"]',
     "output.probe_points=[[2.0, 0.3, 0.0]]", "output.probe_interval=0.05", "time.steady_tolerance=1e-6",
     "time.steady_check_interval=0.4", 'output.line_names=["wake"]', "output.line_from=[[1.0, -1.0, 0.0]]",
@@ -98,11 +98,13 @@ def restart_until(condition, what):
 
 
 start = time.time()
-subprocess.run([exe] + base + ["--out", ref], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+reference = subprocess.run([exe] + base + ["--out", ref], check=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True).stdout
 print("reference run: %.1f s" % (time.time() - start), flush=True)
 
 history = os.path.join(run, "history.csv")
-# 1. before the first checkpoint (t = 0.5 s is about step 40, row 13)
+end_rows = rows(os.path.join(ref, "history.csv"))
+# 1. before the first checkpoint (t = 0.5 s, a sixth of the rows)
 kill_when(base + ["--out", run, "--checkpoint-interval", "0.5"], lambda: rows(history) >= 4, "kill 1 (no checkpoint yet)")
 check(checkpoints() == [], "kill 1 came before the first checkpoint")
 # 2. the moment a checkpoint appears
@@ -110,7 +112,7 @@ log = restart_until(lambda: len(checkpoints()) >= 1, "kill 2 (just after a check
 check("no valid checkpoint" in log and "starts from the beginning" in log, "restart 1 says the run starts over")
 # 3. between checkpoints, then the newest is corrupted
 mark = rows(history)
-restart_until(lambda: rows(history) >= mark + 45, "kill 3 (between checkpoints)")
+restart_until(lambda: rows(history) >= mark + 0.3 * end_rows, "kill 3 (between checkpoints)")
 newest = checkpoints()
 check(len(newest) == 2, "two checkpoints kept (%s)" % newest)
 path = os.path.join(run, "checkpoints", newest[-1])
@@ -128,13 +130,24 @@ newest = checkpoints()
 path = os.path.join(run, "checkpoints", newest[-1])
 os.truncate(path, os.path.getsize(path) - 1000)
 # 5. a few steps before the end, after the last periodic checkpoint (t = 2.5 s)
-end_rows = rows(os.path.join(ref, "history.csv"))
 log = restart_until(lambda: rows(history) >= end_rows - 4, "kill 5 (near the end)")
 check("is truncated" in log, "restart 4 refuses the truncated checkpoint")
 # The last restart runs to the end.
 r = subprocess.run([exe, "--restart", run], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 check(r.returncode == 0, "the last restart finishes (rc %d)" % r.returncode)
 check("continuing from the checkpoint of step" in r.stdout, "the last restart continues from a checkpoint")
+
+
+def summary(text):
+    """The printed summary's lines after the first (steps and wall time), but the folder."""
+    lines = text.splitlines()
+    first = next(i for i, line in enumerate(lines) if " steps to t = " in line)
+    return [line for line in lines[first + 1:] if line.startswith("  ") and "outputs in" not in line]
+
+
+# What no CSV holds: the steady-state rate, the Poisson iterations' mean, the last loads.
+check(summary(r.stdout) == summary(reference) and summary(reference),
+      "the printed summary is the reference's:\n%s" % "\n".join(summary(r.stdout)))
 
 
 def compare(folder=""):
