@@ -130,7 +130,7 @@ newest = checkpoints()
 path = os.path.join(run, "checkpoints", newest[-1])
 os.truncate(path, os.path.getsize(path) - 1000)
 # 5. a few steps before the end, after the last periodic checkpoint (t = 2.5 s)
-log = restart_until(lambda: rows(history) >= end_rows - 4, "kill 5 (near the end)")
+log = restart_until(lambda: rows(history) >= end_rows - 8, "kill 5 (near the end)")
 check("is truncated" in log, "restart 4 refuses the truncated checkpoint")
 # The last restart runs to the end.
 r = subprocess.run([exe, "--restart", run], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
