@@ -17,6 +17,7 @@
 
 #include <crosswind/core/log.hpp>
 #include <crosswind/coupling/flow_case.hpp>
+#include <crosswind/coupling/flow_case_forcing.hpp>
 #include <crosswind/coupling/flow_run_monitor.hpp>
 #include <crosswind/io/atomic_file.hpp>
 #include <crosswind/io/checkpoint.hpp>
@@ -66,7 +67,7 @@ Options parse(int argc, char** argv) {
     throw cw::Error(fmt::format("--restart {} continues that run as it was set up: it takes no case file, --set or --out",
                                 o.restart));
   if (o.restart.empty() && o.case_file.empty() && !o.print_case)
-    throw cw::Error(fmt::format("no case file given\n{}", usage));
+    throw cw::Error(fmt::format("no case file given\n{}", cw::examples::usage_line(usage)));
   return o;
 }
 
@@ -163,14 +164,17 @@ int main(int argc, char** argv) {
     run_options.restart = restart;
     run_options.case_hash = cw::io::text_hash(config.dump());
     if (o.quiet) cw::log::threshold() = cw::log::Level::warning;
+    // Kokkos starts here (after --print-case), before anything is written: building the
+    // bodies, the last check of the input, needs it.
+    kokkos.emplace(argc, argv);
+    cw::coupling::check_case_bodies(k);
     if (!restart) {
-      std::filesystem::create_directories(out_dir);
+      cw::examples::prepare_output_folder(out_dir);
       // A new run in an old folder: the old checkpoints describe outputs about to be replaced.
       std::filesystem::remove_all(out_dir + "/checkpoints");
       cw::io::write_text_atomically(out_dir + "/case.toml", "# Resolved from " + record.sources + "\n" + config.dump());
       if (o.checkpoint_interval > 0.0) write_run_record(out_dir + "/checkpoints", run_options.case_hash, record);
     }
-    kokkos.emplace(argc, argv);
     cw::log::info("{}: {} x {} x {} cells, scheme {}, sgs {}, t_end {} s; outputs in {}/", restart ? out_dir + "/case.toml" : o.case_file,
                   k.axes[0].cells, k.axes[1].cells, k.axes[2].cells, k.convection_name, k.sgs_name, k.t_end, out_dir);
     const cw::coupling::FlowRunResult r = run(k, run_options);

@@ -394,11 +394,12 @@ int main(int argc, char** argv) {
       fmt::print("{}\n", config.dump());
       return 0;
     }
+    cw::coupling::check_truck_gust_run(k, o.variants);  // every check before the first file is written
 
     const std::string checkpoints = o.out + "/checkpoints";
     const std::uint64_t case_hash = cw::io::text_hash(config.dump());
     if (!restart) {
-      std::filesystem::create_directories(o.out);
+      cw::examples::prepare_output_folder(o.out);
       // A new run in an old folder: the old checkpoints describe outputs about to be replaced.
       std::filesystem::remove_all(checkpoints);
       cw::io::write_text_atomically(o.out + "/case.toml", config.dump());

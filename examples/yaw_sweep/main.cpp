@@ -143,7 +143,7 @@ std::string preset_toml(const std::string& name) {
     return "[les]\ncells_x = 32\ncells_y = 16\ncells_z = 16\nstretch_ratio = 4.0\ndt = 0.004\n"
            "[sweep]\nbeta_deg = [0.0, 15.0, 30.0]\ninitial_spinup = 0.4\nspinup = 0.2\naverage = 0.4\nfit_degree = 3\n"
            "slices = 12\nsurface_interval = 5\n";
-  throw cw::Error(fmt::format("--preset: unknown preset '{}' (default, smoke)", name));
+  throw cw::examples::unknown_choice("preset", name, {"default", "smoke"});
 }
 
 using Options = cw::examples::DriverOptions;
@@ -265,8 +265,7 @@ int main(int argc, char** argv) {
       fmt::print("{}\n", config.dump());
       return 0;
     }
-    std::filesystem::create_directories(o.out);
-    std::ofstream(o.out + "/case.toml") << config.dump();
+    cw::examples::prepare_output_folder(o.out);  // case.toml is written once the grid and the body are built
 
     using Flow = cw::coupling::TruckGustFlow;
     using Mem = Flow::memory_space;
@@ -283,6 +282,7 @@ int main(int argc, char** argv) {
     const cw::coupling::TruckGustBody body(k, grid);
     const cw::coupling::TruckGustBodyFrame frame = cw::coupling::truck_gust_body_frame(k);
     Flow flow = cw::coupling::truck_gust_flow(k, grid);
+    std::ofstream(o.out + "/case.toml") << config.dump();
 
     // The uniform stream: the gust inflow of a grid moving at V_R over still air, no gust.
     cw::wind::CrosswindBandParams calm = k.gust;

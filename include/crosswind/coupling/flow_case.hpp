@@ -12,6 +12,7 @@
 /// an empty default, because a layer may only set keys the default has: a probe is an
 /// entry of `output.probe_names` and the point at the same place in `output.probe_points`.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <set>
@@ -488,6 +489,43 @@ inline void validate_output(FlowCase& k) {
   }
 }
 
+/// \brief A fixed step (time.dt > 0) must be within the stability limit of the flow at the
+/// start: dt (Σ_d U_d / Δx_d + 2 ν Σ_d 1/Δx_d²) <= 1 on the finest cells, the CFL number the
+/// solver's adaptive step and history.csv's cfl column use (LesSolver::max_stable_dt), with
+/// U_d the largest speed along d the case sets: the initial field, the velocities of the
+/// dirichlet faces and moving walls, the bodies' velocities (the eddy viscosity, not known
+/// yet, is left out). A flow that speeds up later is the run's to watch (exit code 2).
+inline void validate_fixed_dt(const FlowCase& k) {
+  if (k.dt <= 0.0) return;
+  std::array<double, 3> u{0.0, 0.0, 0.0};
+  const auto at_least = [&](int d, double x) { u[static_cast<std::size_t>(d)] = std::max(u[static_cast<std::size_t>(d)], std::abs(x)); };
+  for (int d = 0; d < 3; ++d) {
+    const auto i = static_cast<std::size_t>(d);
+    if (k.initial == InitialKind::uniform) at_least(d, k.initial_velocity[i]);
+    if (k.initial == InitialKind::taylor_green && d < 2) at_least(d, 1.0);
+    for (int f = 0; f < 6; ++f) {
+      const flow::FaceKind kind = k.boundary.kind(f);
+      if (kind == flow::FaceKind::dirichlet)
+        at_least(d, k.inflow_kind == InflowKind::taylor_green ? (d < 2 ? 1.0 : 0.0) : k.faces[static_cast<std::size_t>(f)].velocity[i]);
+      if (kind == flow::FaceKind::no_slip) at_least(d, k.faces[static_cast<std::size_t>(f)].velocity[i]);
+    }
+    for (const BodySpec& b : k.bodies) at_least(d, b.velocity[i]);
+  }
+  double rate = 0.0;
+  std::array<double, 3> h{};
+  for (int d = 0; d < 3; ++d) {
+    const auto i = static_cast<std::size_t>(d);
+    h[i] = k.axis(d).min_width();
+    rate += u[i] / h[i] + 2.0 * k.nu / (h[i] * h[i]);
+  }
+  if (rate <= 0.0) return;
+  check(k.dt * rate <= 1.0,
+        "case key 'time.dt' = {} s is above the stability limit of the flow at the start: on the finest cells ({:.3g} x "
+        "{:.3g} x {:.3g} m), with speeds up to ({:.3g}, {:.3g}, {:.3g}) m/s and flow.nu = {} m^2/s, its CFL number is "
+        "{:.3g}; time.dt must be at most {:.3g} s (or 0: from time.cfl)",
+        k.dt, h[0], h[1], h[2], u[0], u[1], u[2], k.nu, k.dt * rate, 1.0 / rate);
+}
+
 } // namespace detail
 
 /// The embedded default flow case: every key of the schema with its default (a closed box
@@ -555,6 +593,7 @@ inline FlowCase read_flow_case(const io::CaseConfig& c) {
 
   detail::validate_output(k);
   k.bodies = read_body_specs(table.get("body"), c.base_dir());
+  detail::validate_fixed_dt(k);
   return k;
 }
 

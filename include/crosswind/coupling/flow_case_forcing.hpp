@@ -30,6 +30,7 @@
 /// It depends on the memory space only, not on the solver's policies (compiled once per
 /// translation unit of the case runner).
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -107,10 +108,17 @@ public:
           }
         }
         surface_of_.push_back(s.kind == BodyKind::stl ? surfaces_.back().get() : meshes_.back().get());  // may be null
-        pvd_.push_back(std::make_unique<io::PvdCollection>(out_dir + "/body_" + s.name + ".pvd"));
       } catch (const std::exception& e) {
         throw Error(fmt::format("body[{}] '{}': {}", i, s.name, e.what()));
       }
+    }
+    // The outputs only once every body is built: a body that fails leaves the folder as it
+    // was. No out_dir: a check of the bodies only (check_case_bodies), no outputs.
+    if (out_dir.empty()) return;
+    if (!specs_.empty()) std::filesystem::create_directories(out_dir);
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+      const BodySpec& s = specs_[i];
+      pvd_.push_back(std::make_unique<io::PvdCollection>(out_dir + "/body_" + s.name + ".pvd"));
       std::vector<std::string> names{"t", "fx", "fy", "fz", "mx", "my", "mz"};
       if (loads_.back()) names.insert(names.end(), {"fx_surface", "fy_surface", "fz_surface"});
       if (s.has_coefficients()) names.insert(names.end(), {"cx", "cy", "cz"});
@@ -310,5 +318,16 @@ private:
   std::vector<std::unique_ptr<io::PvdCollection>> pvd_;
   long last_recorded_ = 0;
 };
+
+/// \brief Builds every `[[body]]` of the case on the host, as the run will (the STL read and
+/// checked, each forcing placed in the grid), and drops them: the run's body errors (an
+/// unreadable or open STL, a body outside the domain or at its boundary) raised before the
+/// driver writes anything. Needs Kokkos started.
+inline void check_case_bodies(const FlowCase& k) {
+  if (k.bodies.empty()) return;
+  const auto grid = k.make_grid<Kokkos::HostSpace>();
+  const CaseBodies<Kokkos::HostSpace> check(k, grid, "");
+  (void)check;
+}
 
 } // namespace crosswind::coupling

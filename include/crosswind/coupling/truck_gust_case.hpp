@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <utility>
 #include <variant>
@@ -19,6 +21,7 @@
 #include <crosswind/aero/quasi_steady.hpp>
 #include <crosswind/aero/strip_theory.hpp>
 #include <crosswind/body/stl_reader.hpp>
+#include <crosswind/body/triangle_surface.hpp>
 #include <crosswind/core/log.hpp>
 #include <crosswind/coupling/run.hpp>
 #include <crosswind/io/case_config.hpp>
@@ -299,10 +302,19 @@ inline std::string default_truck_gust_toml() {
 }
 
 /// body.stl: the surface's bounding box becomes the body's length, width, height and ground
-/// clearance (so the strip-theory slices and the LES box fit the user's body).
+/// clearance (so the strip-theory slices and the LES box fit the user's body). The file is
+/// checked as the LES will read it (a closed, consistently oriented surface of finite,
+/// non-degenerate triangles: body/triangle_surface.hpp) here, when the case is read, so a
+/// bad STL ends the run before anything is written.
 inline void adopt_stl_extents(TruckGustCase& k) {
   const std::vector<body::Triangle> t = body::read_stl_triangles(k.body.stl);
   CROSSWIND_REQUIRE(!t.empty(), "body.stl: '{}' has no triangles", k.body.stl);
+  try {
+    const body::TriangleSurface<Kokkos::HostSpace> check(t, k.body.stl);
+    (void)check;
+  } catch (const Error& e) {
+    throw Error(fmt::format("body.stl: {}", e.what()));
+  }
   const auto [lo, hi] = body::bounding_box(t);
   CROSSWIND_REQUIRE(lo.z >= 0.0, "body.stl: {} reaches z = {} m, below the road (z = 0); give it with the road at z = 0",
                     k.body.stl, lo.z);
@@ -313,6 +325,34 @@ inline void adopt_stl_extents(TruckGustCase& k) {
   log::info("body.stl {}: {} triangles, length {:.3f} m, width {:.3f} m, height {:.3f} m, clearance {:.3f} m",
             k.body.stl, t.size(), k.body.length, k.body.width, k.body.height, k.body.ground_clearance);
 }
+
+namespace detail {
+
+/// Every real number of the case is finite (TOML has inf and nan): a key of `fields`
+/// holding one is named.
+inline void require_finite(const std::vector<Field>& fields, const io::CaseConfig& c) {
+  for (const Field& f : fields) {
+    if (std::holds_alternative<double*>(f.target)) {
+      const double x = *std::get<double*>(f.target);
+      if (!std::isfinite(x)) throw Error(fmt::format("case key '{}' must be a finite number, got {}", f.key, x));
+    } else if (std::holds_alternative<std::vector<double>*>(f.target) ||
+               std::holds_alternative<aero::OddPolynomial*>(f.target)) {
+      for (double x : c.numbers(f.key))
+        if (!std::isfinite(x)) throw Error(fmt::format("case key '{}' must hold finite numbers, it holds {}", f.key, x));
+    }
+  }
+}
+
+/// A file a key names must exist and be readable.
+inline void require_readable(const char* key, const std::string& path) {
+  if (path.empty()) return;
+  std::ifstream in(path);
+  if (!in || !std::filesystem::is_regular_file(path))
+    throw Error(fmt::format("case key '{}': cannot read the file '{}' (it does not exist or is not a readable file)",
+                            key, path));
+}
+
+} // namespace detail
 
 /// The [les] keys and body.stl: the checks that need no grid.
 inline void validate_les(const TruckGustCase& k) {
@@ -357,7 +397,9 @@ inline void validate_les(const TruckGustCase& k) {
 /// each with errors that name the key.
 inline TruckGustCase read_truck_gust_case(const io::CaseConfig& c) {
   TruckGustCase k;
-  for (const detail::Field& f : detail::fields(k)) detail::read_field(c, f);
+  const std::vector<detail::Field> fields = detail::fields(k);
+  for (const detail::Field& f : fields) detail::read_field(c, f);
+  detail::require_finite(fields, c);
 
   k.run.validate();
   CROSSWIND_REQUIRE(k.initial.U > 0.0, "initial.U must be positive, got {} m/s", k.initial.U);
@@ -365,6 +407,8 @@ inline TruckGustCase read_truck_gust_case(const io::CaseConfig& c) {
   v.validate();
   if (!k.body.stl.empty()) adopt_stl_extents(k);
   CROSSWIND_REQUIRE(k.body.length > 0.0, "body.length must be positive, got {} m", k.body.length);
+  CROSSWIND_REQUIRE(k.body.width > 0.0, "body.width must be positive, got {} m", k.body.width);
+  CROSSWIND_REQUIRE(k.body.height > 0.0, "body.height must be positive, got {} m", k.body.height);
   CROSSWIND_REQUIRE(k.body.front_overhang >= 0.0 && k.x_tail() < -v.l_rear,
                     "body.front_overhang and body.length must put the nose ahead of the front axle and the tail "
                     "behind the rear axle (nose at {} m, tail at {} m from the CG)", k.x_nose(), k.x_tail());
@@ -380,6 +424,10 @@ inline TruckGustCase read_truck_gust_case(const io::CaseConfig& c) {
 
   CROSSWIND_REQUIRE(k.tire_model == "magic_formula" || k.tire_model == "linear" || k.tire_model == "table",
                     "tire.model must be \"magic_formula\", \"linear\" or \"table\", got \"{}\"", k.tire_model);
+  if (k.tire_model == "magic_formula") detail::require_readable("tire.pac2002_file", k.pac2002_file);
+  if (k.tire_model == "table") detail::require_readable("tire.table_file", k.table_file);
+  CROSSWIND_REQUIRE(k.linear.nominal_load > 0.0, "tire.linear.nominal_load must be positive, got {} N",
+                    k.linear.nominal_load);
 
   CROSSWIND_REQUIRE(k.moment_reference == "cg" || k.moment_reference == "mid_wheelbase",
                     "aero.moment_reference must be \"cg\" or \"mid_wheelbase\", got \"{}\"", k.moment_reference);
@@ -391,7 +439,17 @@ inline TruckGustCase read_truck_gust_case(const io::CaseConfig& c) {
   k.strip.x_nose = k.x_nose();
   k.strip.x_tail = k.x_tail();
 
+  detail::require_readable("aero.strip.distribution", k.strip.distribution_file);
+
   wind::CrosswindBand{k.gust}; // validates
+  // The gust must lie on the truck's path, ahead of it: the case starts the truck running
+  // straight in still air (a steady state only outside the band), and the LES spins its
+  // flow up with the truck held there.
+  const double nose = k.initial.X + k.x_nose();
+  CROSSWIND_REQUIRE(k.gust.x_start - 0.5 * k.gust.rise_length >= nose,
+                    "gust.x_start = {} m puts the gust's upstream ramp (rise_length {} m) behind the nose at t = 0 "
+                    "(X = {} m): it must be at least {} m, so that the truck drives into the gust",
+                    k.gust.x_start, k.gust.rise_length, nose, nose + 0.5 * k.gust.rise_length);
   validate_les(k);
   return k;
 }

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -195,6 +196,66 @@ aero::LesCouplingParams truck_gust_coupling(const TruckGustCase& k, const grid::
   p.gust_smoothing = 2.0 * grid.axis(0).max_width();
   p.dt_key = "les.dt";
   return p;
+}
+
+/// \brief The checks of a truck_gust run that need the LES grid or depend on the variants
+/// asked for, made before anything is written (a failed check leaves the output folder as
+/// it was). Errors name the key, its value and the allowed range.
+///  - replay: aero.replay_file is given and readable;
+///  - the LES variants (and a held replay): run.output_interval is a whole number of les.dt;
+///  - the LES variants: the grid builds; the CFL number of les.dt estimated before the run,
+///    dt (U/Δx + Vcw/Δy + 2ν Σ 1/Δ²) on the finest cells with U = initial.U along the truck
+///    and Vcw = gust.peak_speed across it (what the flow carries far from the body; the
+///    run's guard, les.cfl_limit, sees the body's accelerations on top), is within
+///    les.cfl_limit;
+///  - the LES variants: the gust is one the domain can carry. The inflow averages the band
+///    over two of the longest cells along x (gust_smoothing), so the band must be wider than
+///    its two ramps plus that length, or its plateau never reaches gust.peak_speed in the
+///    flow; and its smoothed upstream edge must lie beyond the inlet at t = 0, so the flow
+///    spins up in still air and the gust comes in through the inlet as the truck drives on.
+inline void check_truck_gust_run(const TruckGustCase& k, const std::vector<std::string>& variants) {
+  const auto has = [&](const char* v) { return std::find(variants.begin(), variants.end(), v) != variants.end(); };
+  const bool les = has("coupled") || has("one-way");
+  if (has("replay")) {
+    if (k.replay_file.empty()) throw Error("variant 'replay' needs aero.replay_file (a CSV with t,Fw,Mw)");
+    detail::require_readable("aero.replay_file", k.replay_file);
+  }
+  if (les || (has("replay") && k.replay_mode == "held")) {
+    const double n = k.run.output_interval / k.les.dt;
+    if (!(std::abs(n - std::round(n)) < 1e-6 && n >= 1.0))
+      throw Error(fmt::format("run.output_interval ({} s) must be a whole multiple of les.dt ({} s), the coupling step "
+                              "of the LES variants", k.run.output_interval, k.les.dt));
+  }
+  if (!les) return;
+  std::optional<grid::RectilinearGrid<Kokkos::HostSpace>> g;
+  try {
+    g.emplace(truck_gust_grid<Kokkos::HostSpace>(k));
+  } catch (const Error& e) {
+    throw Error(fmt::format("the LES grid of [les] cannot be built: {}", e.what()));
+  }
+  const double hx = g->axis(0).min_width(), hy = g->axis(1).min_width(), hz = g->axis(2).min_width();
+  const LesSpec& l = k.les;
+  const double U = k.initial.U, V = k.gust.peak_speed;
+  const double rate = U / hx + V / hy + 2.0 * l.nu * (1.0 / (hx * hx) + 1.0 / (hy * hy) + 1.0 / (hz * hz));
+  if (l.dt * rate > l.cfl_limit)
+    throw Error(fmt::format("les.dt = {} s is above the stability limit: with initial.U = {} m/s along and "
+                            "gust.peak_speed = {} m/s across the finest cells ({:.3g} x {:.3g} m) its CFL number is "
+                            "{:.3g}, above les.cfl_limit = {}; les.dt must be at most {:.3g} s",
+                            l.dt, U, V, hx, hy, l.dt * rate, l.cfl_limit, l.cfl_limit / rate));
+  const double smoothing = 2.0 * g->axis(0).max_width();
+  const wind::CrosswindBandParams& b = k.gust;
+  if (b.width < b.rise_length + smoothing)
+    throw Error(fmt::format("gust.width = {} m is narrower than the LES grid carries: the inflow averages the band over "
+                            "{:.3g} m (two of the longest cells along x), so with gust.rise_length = {} m the width must "
+                            "be at least {:.3g} m (or refine the grid: les.cells_x, les.stretch_ratio)",
+                            b.width, smoothing, b.rise_length, b.rise_length + smoothing));
+  const double inlet = k.initial.X + g->axis(0).node(g->cells(0));
+  const double edge = b.x_start - 0.5 * b.rise_length - 0.5 * smoothing;
+  if (edge < inlet)
+    throw Error(fmt::format("gust.x_start = {} m: the gust is already inside the LES domain at t = 0 (its inlet is at "
+                            "X = {:.3g} m, les.upstream ahead of the nose); the flow spins up in still air, so "
+                            "gust.x_start must be at least {:.3g} m",
+                            b.x_start, inlet, inlet + 0.5 * b.rise_length + 0.5 * smoothing));
 }
 
 } // namespace crosswind::coupling

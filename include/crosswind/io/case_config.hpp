@@ -7,9 +7,13 @@
 /// the default has, with a value of the same kind, so a misspelt key or a string where a
 /// number belongs ends the run with a message naming the key and where it came from.
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -31,6 +35,41 @@ inline std::string toml_kind(const toml::node& n) {
   }
 }
 
+/// The optimal-string-alignment (Damerau–Levenshtein) distance of two names: insertions,
+/// deletions, substitutions and swaps of two neighbouring characters each count one.
+inline std::size_t edit_distance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::size_t> d((n + 1) * (m + 1));
+  auto at = [&](std::size_t i, std::size_t j) -> std::size_t& { return d[i * (m + 1) + j]; };
+  for (std::size_t i = 0; i <= n; ++i) at(i, 0) = i;
+  for (std::size_t j = 0; j <= m; ++j) at(0, j) = j;
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      at(i, j) = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) at(i, j) = std::min(at(i, j), at(i - 2, j - 2) + 1);
+    }
+  return at(n, m);
+}
+
+/// The candidate closest to `name` by edit distance, when it is close enough to be a likely
+/// misspelling (distance <= max(2, length / 3)); "" otherwise. Ties: the first candidate.
+inline std::string closest_name(std::string_view name, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, name.size() / 3) + 1;
+  for (const std::string& c : candidates) {
+    const std::size_t dist = edit_distance(name, c);
+    if (dist < best_d) best_d = dist, best = c;
+  }
+  return best;
+}
+
+/// " (did you mean 'x'?)" for the closest candidate, or "" when none is close.
+inline std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates) {
+  const std::string best = closest_name(name, candidates);
+  return best.empty() ? std::string{} : fmt::format(" (did you mean '{}'?)", best);
+}
+
 class CaseConfig {
 public:
   /// \param default_toml the embedded default (every key of the schema)
@@ -42,14 +81,33 @@ public:
 
   /// Lays a TOML file over the current values. Relative paths in it stay as written; use
   /// `base_dir()` to resolve them against the file's folder.
+  /// A missing, unreadable, empty (or comments-only) or non-TOML file is an error naming
+  /// the file: an empty case file is more likely a mistake than a wish for the defaults,
+  /// which running without a case file gives.
   void merge_file(const std::string& path) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (!std::filesystem::exists(status))
+      throw Error(fmt::format("cannot read the case file '{}': it does not exist", path));
+    if (std::filesystem::is_directory(status))
+      throw Error(fmt::format("cannot read the case file '{}': it is a folder, not a file", path));
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(fmt::format("cannot read the case file '{}': it is not readable", path));
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+      throw Error(fmt::format("{}: the case file is empty; give at least one key (or no case file for the defaults)",
+                              path));
     toml::table layer;
     try {
-      layer = toml::parse_file(path);
+      layer = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
       const auto& where = e.source().begin;
-      throw Error(fmt::format("{}:{}:{}: {}", path, where.line, where.column, e.description()));
+      throw Error(fmt::format("{}:{}:{}: not a valid TOML case file: {}", path, where.line, where.column,
+                              e.description()));
     }
+    if (layer.empty())
+      throw Error(fmt::format("{}: the case file sets no key (only comments); give at least one key (or no case "
+                              "file for the defaults)", path));
     merge(table_, layer, "", path);
     sources_.push_back(path);
     const auto slash = path.find_last_of('/');
@@ -89,6 +147,7 @@ public:
         break;
       }
       cursor = cursor->insert(part, toml::table{}).first->second.as_table();
+      CROSSWIND_REQUIRE(cursor != nullptr, "--set: malformed key '{}'", key);
       start = dot + 1;
     }
     merge(table_, layer, "", "--set " + assignment);
@@ -202,21 +261,66 @@ private:
     return a.type() == b.type();
   }
 
-  static void merge(toml::table& into, const toml::table& layer, const std::string& prefix, const std::string& origin) {
+  /// Every key (leaves, dotted) and every table (dotted) of the schema.
+  static void schema_names(const toml::table& t, const std::string& prefix, std::vector<std::string>& keys,
+                           std::vector<std::string>& tables) {
+    for (const auto& [k, v] : t) {
+      const std::string name = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+      if (const toml::table* sub = v.as_table()) {
+        tables.push_back(name);
+        schema_names(*sub, name, keys, tables);
+      } else {
+        keys.push_back(name);
+      }
+    }
+  }
+
+  /// The suggestion for an unknown key or section `key` (dotted) met in the table `into`:
+  /// the closest name of the same table, else the closest dotted name of the whole schema,
+  /// else a key of that leaf name in another table.
+  std::string suggestion(const toml::table& into, const std::string& prefix, const std::string& leaf,
+                         bool is_table) const {
+    std::vector<std::string> siblings;
+    for (const auto& [k, v] : into)
+      if (v.is_table() == is_table) siblings.push_back(std::string(k.str()));
+    const std::string near = closest_name(leaf, siblings);
+    if (!near.empty()) return prefix.empty() ? near : prefix + "." + near;
+    std::vector<std::string> keys, tables;
+    schema_names(table_, "", keys, tables);
+    const std::string full = prefix.empty() ? leaf : prefix + "." + leaf;
+    const std::string far = closest_name(full, is_table ? tables : keys);
+    if (!far.empty()) return far;
+    for (const std::string& k : is_table ? tables : keys) {
+      const auto dot = k.find_last_of('.');
+      if (k.substr(dot == std::string::npos ? 0 : dot + 1) == leaf) return k;
+    }
+    return {};
+  }
+
+  void merge(toml::table& into, const toml::table& layer, const std::string& prefix, const std::string& origin) {
     for (const auto& [k, v] : layer) {
       const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
       toml::node* existing = into.get(k.str());
-      CROSSWIND_REQUIRE(existing != nullptr, "{}: unknown case key '{}'", origin, key);
+      if (existing == nullptr) {
+        const std::string near = suggestion(into, prefix, std::string(k.str()), v.is_table());
+        if (v.is_table())
+          throw Error(fmt::format("{}: unknown case section '[{}]'{}", origin, key,
+                                  near.empty() ? std::string{} : fmt::format(" (did you mean '[{}]'?)", near)));
+        throw Error(fmt::format("{}: unknown case key '{}'{}", origin, key,
+                                near.empty() ? std::string{} : fmt::format(" (did you mean '{}'?)", near)));
+      }
       if (existing->is_table()) {
-        CROSSWIND_REQUIRE(v.is_table(), "{}: case key '{}' is a table, got {}", origin, key, kind(v));
+        if (!v.is_table())
+          throw Error(fmt::format("{}: case key '{}' is a table ([{}]), got {}", origin, key, key, kind(v)));
         merge(*existing->as_table(), *v.as_table(), key, origin);
         continue;
       }
-      CROSSWIND_REQUIRE(same_kind(*existing, v), "{}: case key '{}' must be like its default ({}), got {}", origin, key,
-                        kind(*existing), kind(v));
+      if (!same_kind(*existing, v))
+        throw Error(fmt::format("{}: case key '{}' must be like its default ({}), got {}", origin, key,
+                                kind(*existing), kind(v)));
       // An integer default (a count) must stay an integer; a real one stays real.
-      CROSSWIND_REQUIRE(!(existing->is_integer() && v.is_floating_point()),
-                        "{}: case key '{}' must be an integer, got {}", origin, key, kind(v));
+      if (existing->is_integer() && v.is_floating_point())
+        throw Error(fmt::format("{}: case key '{}' must be an integer, got {}", origin, key, kind(v)));
       if (existing->is_floating_point() && v.is_integer())
         into.insert_or_assign(k.str(), static_cast<double>(*v.value<int64_t>()));
       else
