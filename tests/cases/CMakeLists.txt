@@ -37,18 +37,20 @@ if(TARGET crosswind_case)
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
   set_tests_properties(smoke.crosswind_case_bad_scheme_message PROPERTIES LABELS smoke)
   # A run that blows up: exit code 2; the blow-up guard (time.cfl_limit, default 1) stops
-  # the first step, naming the step, time, cell and position, and snapshots the flow.
+  # the first step, naming the step, time, cell and position, and snapshots the flow. (A
+  # fixed time.dt above the stability limit of the start is bad input, exit code 1,
+  # tests/input: the step here is time.cfl = 20 times that limit.)
   add_test(NAME smoke.crosswind_case_reports_blow_up
            COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=2
-                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/cases/taylor_green_periodic.toml;--quiet;--set;time.dt=2.0;--set;time.t_end=200.0;--out;${CMAKE_CURRENT_BINARY_DIR}/blow-up"
-                   "-DEXPECT=the run failed at step 1 \\(t = 2 s\\): the CFL number reached [0-9.]+ \\(limit time.cfl_limit = 1\\) in cell \\([0-9]+, [0-9]+, [0-9]+\\) at \\(x, y, z\\) = \\([-0-9., ]+\\).* the flow as it failed: .*taylor_green_periodic_failed_000001.vtr"
+                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/cases/taylor_green_periodic.toml;--quiet;--set;time.dt=0.0;--set;time.cfl=20.0;--set;time.t_end=200.0;--out;${CMAKE_CURRENT_BINARY_DIR}/blow-up"
+                   "-DEXPECT=the run failed at step 1 \\(t = [0-9.]+ s\\): the CFL number reached [0-9.]+ \\(limit time.cfl_limit = 1\\) in cell \\([0-9]+, [0-9]+, [0-9]+\\) at \\(x, y, z\\) = \\([-0-9., ]+\\).* the flow as it failed: .*taylor_green_periodic_failed_000001.vtr"
                    "-DKEPT=${CMAKE_CURRENT_BINARY_DIR}/blow-up/vtk/taylor_green_periodic_failed_000001.vtr"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")
   # With the guard's limit out of reach, the kinetic-energy check is the fallback: the
   # flow no longer finite, the history so far kept.
   add_test(NAME smoke.crosswind_case_reports_non_finite
            COMMAND "${CMAKE_COMMAND}" "-DEXE=$<TARGET_FILE:crosswind_case>" -DRC=2
-                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/cases/taylor_green_periodic.toml;--quiet;--set;time.dt=2.0;--set;time.t_end=200.0;--set;time.cfl_limit=1e250;--out;${CMAKE_CURRENT_BINARY_DIR}/non-finite"
+                   "-DARGS=${PROJECT_SOURCE_DIR}/examples/cases/taylor_green_periodic.toml;--quiet;--set;time.dt=0.0;--set;time.cfl=20.0;--set;time.t_end=200.0;--set;time.cfl_limit=1e250;--out;${CMAKE_CURRENT_BINARY_DIR}/non-finite"
                    "-DEXPECT=the run failed at step [0-9]+ \\(t = [0-9.e+]+ s\\): the (flow is no longer finite|flow blew up: (u|v|w|p|nu_t) = )"
                    "-DKEPT=${CMAKE_CURRENT_BINARY_DIR}/non-finite/history.csv"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/check_exit.cmake")

@@ -74,3 +74,62 @@ TEST(CaseConfig, DumpReadsBackToTheSameValues) {
   EXPECT_EQ(d.string("run.name"), "with \"quotes\"");
   EXPECT_EQ(d.dump(), c.dump());
 }
+
+TEST(CaseConfig, EditDistanceCountsASwapAsOneEdit) {
+  using crosswind::io::edit_distance;
+  EXPECT_EQ(edit_distance("cells_x", "cells_x"), 0u);
+  EXPECT_EQ(edit_distance("cell_x", "cells_x"), 1u);   // a deletion
+  EXPECT_EQ(edit_distance("clels_x", "cells_x"), 1u);  // two neighbours swapped
+  EXPECT_EQ(edit_distance("cells_y", "cells_x"), 1u);  // a substitution
+  EXPECT_EQ(edit_distance("", "abc"), 3u);
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
+}
+
+TEST(CaseConfig, ClosestNameOnlyWhenReasonablyClose) {
+  using crosswind::io::closest_name;
+  const std::vector<std::string> keys{"duration", "steps", "name", "flags"};
+  EXPECT_EQ(closest_name("durration", keys), "duration");
+  EXPECT_EQ(closest_name("step", keys), "steps");
+  EXPECT_EQ(closest_name("colour", keys), "");  // 4 edits from any: no suggestion
+  // Up to max(2, length / 3) edits: a long name tolerates more.
+  EXPECT_EQ(closest_name("outptu_intervall", {"output_interval"}), "output_interval");
+  EXPECT_EQ(closest_name("beta", {"beta_deg", "speed"}), "beta_deg");  // a name cut short
+  EXPECT_EQ(closest_name("be", {"beta_deg", "speed"}), "");             // too short to tell
+  EXPECT_EQ(crosswind::io::did_you_mean("nmae", keys), " (did you mean 'name'?)");
+  EXPECT_EQ(crosswind::io::did_you_mean("zzzz", keys), "");
+}
+
+TEST(CaseConfig, UnknownKeySuggestsTheNearestKey) {
+  CaseConfig c(schema);
+  auto message = [&](const std::string& assignment) { return crosswind::test::error_of([&] { c.set(assignment); }); };
+  // The same table first.
+  EXPECT_NE(message("run.durration=3.0").find("unknown case key 'run.durration' (did you mean 'run.duration'?)"),
+            std::string::npos);
+  // A key of that name in another table.
+  EXPECT_NE(message("run.on=true").find("(did you mean 'run.inner.on'?)"), std::string::npos) << message("run.on=true");
+  // Nothing near: no suggestion.
+  const std::string far = message("run.colour=1");
+  EXPECT_NE(far.find("unknown case key 'run.colour'"), std::string::npos) << far;
+  EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+}
+
+TEST(CaseConfig, UnknownSectionSuggestsTheNearestSection) {
+  CaseConfig c(schema);
+  const std::string nested = crosswind::test::error_of([&] { c.set("run.iner.on=true"); });
+  EXPECT_NE(nested.find("unknown case section '[run.iner]' (did you mean '[run.inner]'?)"), std::string::npos) << nested;
+  const std::string path = write_temp("crosswind_unknown_section.toml", "[rnu]\nduration = 3.0\n");
+  const std::string top = crosswind::test::error_of([&] { c.merge_file(path); });
+  EXPECT_NE(top.find(path + ": unknown case section '[rnu]' (did you mean '[run]'?)"), std::string::npos) << top;
+}
+
+TEST(CaseConfig, EmptyOrMissingCaseFilesAreRejected) {
+  CaseConfig c(schema);
+  auto message = [&](const std::string& path) { return crosswind::test::error_of([&] { c.merge_file(path); }); };
+  EXPECT_NE(message(write_temp("crosswind_empty.toml", "")).find("the case file is empty"), std::string::npos);
+  EXPECT_NE(message(write_temp("crosswind_blank.toml", " \n\t\n")).find("the case file is empty"), std::string::npos);
+  EXPECT_NE(message(write_temp("crosswind_comments.toml", "# nothing\n")).find("sets no key"), std::string::npos);
+  EXPECT_NE(message("/nonexistent/case.toml").find("cannot read the case file '/nonexistent/case.toml': it does not exist"),
+            std::string::npos);
+  EXPECT_NE(message(write_temp("crosswind_prose.toml", "just prose\n")).find("not a valid TOML case file"),
+            std::string::npos);
+}

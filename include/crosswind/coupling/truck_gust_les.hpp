@@ -24,6 +24,8 @@
 #include <Kokkos_Core.hpp>
 
 #include <crosswind/aero/les.hpp>
+#include <crosswind/aero/replay.hpp>
+#include <crosswind/aero/strip_theory.hpp>
 #include <crosswind/body/stl_reader.hpp>
 #include <crosswind/body/surface_mesher.hpp>
 #include <crosswind/body/triangle_surface.hpp>
@@ -40,6 +42,8 @@
 #include <crosswind/flow/sgs/smagorinsky.hpp>
 #include <crosswind/grid/axis.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
+#include <crosswind/vehicle/tire/pac2002_file.hpp>
+#include <crosswind/vehicle/tire/table.hpp>
 
 namespace crosswind::coupling {
 
@@ -201,7 +205,8 @@ aero::LesCouplingParams truck_gust_coupling(const TruckGustCase& k, const grid::
 /// \brief The checks of a truck_gust run that need the LES grid or depend on the variants
 /// asked for, made before anything is written (a failed check leaves the output folder as
 /// it was). Errors name the key, its value and the allowed range.
-///  - replay: aero.replay_file is given and readable;
+///  - the files the variants read (tire.pac2002_file, tire.table_file, aero.strip.distribution
+///    for strip, aero.replay_file for replay, which must be given) read and checked;
 ///  - the LES variants (and a held replay): run.output_interval is a whole number of les.dt;
 ///  - the LES variants: the grid builds; the CFL number of les.dt estimated before the run,
 ///    dt (U/Δx + Vcw/Δy + 2ν Σ 1/Δ²) on the finest cells with U = initial.U along the truck
@@ -216,9 +221,25 @@ aero::LesCouplingParams truck_gust_coupling(const TruckGustCase& k, const grid::
 inline void check_truck_gust_run(const TruckGustCase& k, const std::vector<std::string>& variants) {
   const auto has = [&](const char* v) { return std::find(variants.begin(), variants.end(), v) != variants.end(); };
   const bool les = has("coupled") || has("one-way");
+  // The files the variants read, read now: a malformed one is bad input, not a failed variant.
+  const auto read = [](const char* key, const auto& reader) {
+    try {
+      reader();
+    } catch (const Error& e) {
+      throw Error(fmt::format("{}: {}", key, e.what()));
+    }
+  };
+  if (k.tire_model == "magic_formula" && !k.pac2002_file.empty())
+    read("tire.pac2002_file", [&] { (void)vehicle::tire::load_pac2002(k.pac2002_file); });
+  if (k.tire_model == "table" && !k.table_file.empty())
+    read("tire.table_file", [&] { (void)vehicle::tire::Table::from_csv(k.table_file); });
+  if (has("strip") && !k.strip.distribution_file.empty())
+    read("aero.strip.distribution",
+         [&] { (void)aero::LoadDistributionTable::read(k.strip.distribution_file, k.x_nose() - k.x_tail()); });
   if (has("replay")) {
     if (k.replay_file.empty()) throw Error("variant 'replay' needs aero.replay_file (a CSV with t,Fw,Mw)");
     detail::require_readable("aero.replay_file", k.replay_file);
+    read("aero.replay_file", [&] { (void)aero::Replay(k.replay_file); });
   }
   if (les || (has("replay") && k.replay_mode == "held")) {
     const double n = k.run.output_interval / k.les.dt;

@@ -53,7 +53,8 @@ inline std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 /// The candidate closest to `name` by edit distance, when it is close enough to be a likely
-/// misspelling (distance <= max(2, length / 3)); "" otherwise. Ties: the first candidate.
+/// misspelling (distance <= max(2, length / 3)); else the shortest candidate that `name`
+/// (3 characters or more) begins ("beta" for "beta_deg"); "" otherwise. Ties: the first.
 inline std::string closest_name(std::string_view name, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_d = std::max<std::size_t>(2, name.size() / 3) + 1;
@@ -61,6 +62,10 @@ inline std::string closest_name(std::string_view name, const std::vector<std::st
     const std::size_t dist = edit_distance(name, c);
     if (dist < best_d) best_d = dist, best = c;
   }
+  if (best.empty() && name.size() >= 3)
+    for (const std::string& c : candidates)
+      if (c.size() > name.size() && c.compare(0, name.size(), name) == 0 && (best.empty() || c.size() < best.size()))
+        best = c;
   return best;
 }
 
