@@ -265,7 +265,6 @@ int main(int argc, char** argv) {
       fmt::print("{}\n", config.dump());
       return 0;
     }
-    cw::examples::prepare_output_folder(o.out);  // case.toml is written once the grid and the body are built
 
     using Flow = cw::coupling::TruckGustFlow;
     using Mem = Flow::memory_space;
@@ -279,10 +278,21 @@ int main(int argc, char** argv) {
                   "V_R {:.3f} m/s, {} angles",
                   grid.cells(0), grid.cells(1), grid.cells(2), grid.cells(0) * grid.cells(1) * grid.cells(2), h[0], h[1],
                   h[2], k.les.dt, sw.speed, sw.beta_deg.size());
+    // The CFL number of les.dt in the uniform stream, before the run (its guard, les.cfl_limit,
+    // also sees the body's accelerations): V_R turned by each angle over the finest cells.
+    double rate = 0.0;
+    for (double b : sw.beta_deg)
+      rate = std::max(rate, sw.speed * (std::cos(b * deg) / h[0] + std::sin(b * deg) / h[1]) +
+                                2.0 * k.les.nu * (1.0 / (h[0] * h[0]) + 1.0 / (h[1] * h[1]) + 1.0 / (h[2] * h[2])));
+    if (k.les.dt * rate > k.les.cfl_limit)
+      throw cw::Error(fmt::format("les.dt = {} s is above the stability limit: the stream of V_R = {:.3g} m/s over the "
+                                  "finest cells ({:.3g} x {:.3g} m) gives a CFL number of {:.3g}, above les.cfl_limit = "
+                                  "{}; les.dt must be at most {:.3g} s",
+                                  k.les.dt, sw.speed, h[0], h[1], k.les.dt * rate, k.les.cfl_limit,
+                                  k.les.cfl_limit / rate));
     const cw::coupling::TruckGustBody body(k, grid);
     const cw::coupling::TruckGustBodyFrame frame = cw::coupling::truck_gust_body_frame(k);
     Flow flow = cw::coupling::truck_gust_flow(k, grid);
-    std::ofstream(o.out + "/case.toml") << config.dump();
 
     // The uniform stream: the gust inflow of a grid moving at V_R over still air, no gust.
     cw::wind::CrosswindBandParams calm = k.gust;
@@ -325,6 +335,10 @@ int main(int argc, char** argv) {
       area_y[t] = 0.5 * cw::body::cross(b - a, c - a).y;  // n_y A, outward
       tri_x[t] = cx - frame.cg.x;                          // body x from the CG
     }
+
+    // Every check passed (the grid, the body, the forcing built): the first output.
+    cw::examples::prepare_output_folder(o.out);
+    std::ofstream(o.out + "/case.toml") << config.dump();
 
     Exec exec;
     Flow::field_type box_wall("yaw_sweep::box_wall", flow.wall_distance().extent(0), flow.wall_distance().extent(1),

@@ -206,6 +206,13 @@ bad_input(yaw_sweep_unknown_option yaw_sweep
   "unknown option '--preseet' \\(did you mean '--preset'\\?\\)" ARGS --preseet smoke)
 bad_input(yaw_sweep_stl_not_closed yaw_sweep
   "body.stl: '.*open.stl': the surface is not closed" ARGS --preset smoke --set "body.stl=${data}/open.stl")
+bad_input(yaw_sweep_dt_above_cfl_limit yaw_sweep
+  "les.dt = 0.05 s is above the stability limit: the stream of V_R = 35.5 m/s .* les.dt must be at most 0.02 s"
+  ARGS --preset smoke --set les.dt=0.05)
+bad_input(yaw_sweep_domain_too_narrow_for_the_angles yaw_sweep
+  "les.half_width \\(5 m\\) must exceed the turned body's half-width plus les.margin" ARGS --preset smoke --set les.half_width=5)
+bad_input(yaw_sweep_out_unwritable yaw_sweep
+  "output folder '/proc/crosswind-out': cannot create it" NO_OUT ARGS --preset smoke --out /proc/crosswind-out)
 bad_input(yaw_sweep_out_is_a_file yaw_sweep
   "output folder '.*/data/blocker': a file of that name exists and is not a folder" NO_OUT
   ARGS --preset smoke --out "${data}/blocker")

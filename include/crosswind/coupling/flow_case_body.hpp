@@ -159,22 +159,6 @@ inline std::vector<BodyField> body_fields(BodySpec& b) {
   };
 }
 
-/// The edit distance of two keys (for the suggestion of an unknown key).
-inline std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0u : 1u)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 /// Reads and checks one `[[body]]` table; `where` is "body[i]", `base_dir` the case file's folder.
 inline BodySpec read_body_spec(const toml::table& t, std::size_t index, const std::string& base_dir) {
   BodySpec b;
@@ -217,11 +201,10 @@ inline BodySpec read_body_spec(const toml::table& t, std::size_t index, const st
     }
     if (field == nullptr) {
       if (other_kind) fail(fmt::format("key '{}' does not apply to kind \"{}\"", key, b.kind_name));
-      std::string best;
-      std::size_t best_d = 3;
+      std::vector<std::string> keys;
       for (const BodyField& f : fields)
-        if (applies(f) && edit_distance(key, f.key) < best_d) best_d = edit_distance(key, f.key), best = f.key;
-      fail(fmt::format("unknown key '{}'{}", key, best.empty() ? std::string{} : fmt::format(" (did you mean '{}'?)", best)));
+        if (applies(f)) keys.push_back(f.key);
+      fail(fmt::format("unknown key '{}'{}", key, io::did_you_mean(key, keys)));  // as for the case's keys
     }
     struct Reader {
       const toml::node& n;
