@@ -120,7 +120,7 @@ public:
       const BodySpec& s = specs_[i];
       pvd_.push_back(std::make_unique<io::PvdCollection>(out_dir + "/body_" + s.name + ".pvd"));
       std::vector<std::string> names{"t", "fx", "fy", "fz", "mx", "my", "mz"};
-      if (loads_.back()) names.insert(names.end(), {"fx_surface", "fy_surface", "fz_surface"});
+      if (loads_[i]) names.insert(names.end(), {"fx_surface", "fy_surface", "fz_surface"});
       if (s.has_coefficients()) names.insert(names.end(), {"cx", "cy", "cz"});
       const std::string csv = out_dir + "/body_" + s.name + ".csv";
       if (!resume) {
