@@ -23,6 +23,7 @@
 #include <crosswind/io/checkpoint.hpp>
 
 #include "../common/driver_options.hpp"
+#include "../common/run_record.hpp"
 #include "runners.hpp"
 
 namespace cw = crosswind;
@@ -83,36 +84,7 @@ cw::coupling::FlowRunResult run(const cw::coupling::FlowCase& k, const cw::coupl
   return crosswind_case::run_central2(k, o);
 }
 
-// What a restart needs besides the case (DIR/case.toml): DIR/checkpoints/run.ckpt, a
-// checkpoint file (header, case hash, checksum) of its own.
-struct RunRecord {
-  std::string stem, sources, base_dir;
-  double checkpoint_interval = 0.0;
-};
-const char* run_record_tag = "run";
-
-void write_run_record(const std::string& folder, std::uint64_t hash, const RunRecord& r) {
-  cw::io::CheckpointWriter w;
-  w.put(r.stem);
-  w.put(r.sources);
-  w.put(r.base_dir);
-  w.put(r.checkpoint_interval);
-  std::filesystem::create_directories(folder);
-  cw::io::write_checkpoint(folder + "/run.ckpt", {hash, 0, 0.0, run_record_tag}, w);
-}
-
-RunRecord read_run_record(const std::string& folder, std::uint64_t hash) {
-  const std::string path = folder + "/run.ckpt";
-  CROSSWIND_REQUIRE(std::filesystem::exists(path),
-                    "--restart: {} is missing: the run wrote no checkpoints (start it with --checkpoint-interval)", path);
-  cw::io::CheckpointReader in = cw::io::read_checkpoint(path, hash, run_record_tag);
-  RunRecord r;
-  in.get(r.stem);
-  in.get(r.sources);
-  in.get(r.base_dir);
-  in.get(r.checkpoint_interval);
-  return r;
-}
+using cw::examples::RunRecord;
 
 } // namespace
 
@@ -135,7 +107,7 @@ int main(int argc, char** argv) {
       CROSSWIND_REQUIRE(std::filesystem::exists(case_file), "--restart {}: there is no run there (no {})", out_dir,
                         case_file);
       config.merge_file(case_file);
-      record = read_run_record(out_dir + "/checkpoints", cw::io::text_hash(config.dump()));
+      record = cw::examples::read_run_record(out_dir + "/checkpoints", cw::io::text_hash(config.dump()));
       config.set_base_dir(record.base_dir);
       if (o.checkpoint_interval == 0.0) o.checkpoint_interval = record.checkpoint_interval;
     } else {
@@ -144,12 +116,12 @@ int main(int argc, char** argv) {
         config.merge_file(o.case_file);
       }
       for (const auto& s : o.sets) config.set(s);
-      record.stem = std::filesystem::path(o.case_file).stem().string();
+      record.setup = std::filesystem::path(o.case_file).stem().string();
       record.sources = fmt::format("{}", fmt::join(config.sources(), " + "));
       // Absolute, so that a restart from another working directory finds the case's files.
       record.base_dir = std::filesystem::absolute(config.base_dir()).lexically_normal().string();
       record.checkpoint_interval = o.checkpoint_interval;
-      out_dir = o.out.empty() ? "out/" + record.stem : o.out;
+      out_dir = o.out.empty() ? "out/" + record.setup : o.out;
     }
     const cw::coupling::FlowCase k = cw::coupling::read_flow_case(config);
     if (o.print_case) {  // the schema with its comments when nothing was changed
@@ -157,7 +129,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     cw::coupling::FlowRunOptions run_options;
-    run_options.stem = record.stem;
+    run_options.stem = record.setup;
     run_options.out_dir = out_dir;
     run_options.quiet = o.quiet;
     run_options.checkpoint_interval = o.checkpoint_interval;
@@ -173,7 +145,7 @@ int main(int argc, char** argv) {
       // A new run in an old folder: the old checkpoints describe outputs about to be replaced.
       std::filesystem::remove_all(out_dir + "/checkpoints");
       cw::io::write_text_atomically(out_dir + "/case.toml", "# Resolved from " + record.sources + "\n" + config.dump());
-      if (o.checkpoint_interval > 0.0) write_run_record(out_dir + "/checkpoints", run_options.case_hash, record);
+      if (o.checkpoint_interval > 0.0) cw::examples::write_run_record(out_dir + "/checkpoints", run_options.case_hash, record);
     }
     cw::log::info("{}: {} x {} x {} cells, scheme {}, sgs {}, t_end {} s; outputs in {}/", restart ? out_dir + "/case.toml" : o.case_file,
                   k.axes[0].cells, k.axes[1].cells, k.axes[2].cells, k.convection_name, k.sgs_name, k.t_end, out_dir);

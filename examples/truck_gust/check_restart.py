@@ -28,49 +28,19 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../tests/support"))
+import kill_restart as kr  # noqa: E402
+from kill_restart import check, failures, rows  # noqa: E402
+
 exe, work = sys.argv[1], sys.argv[2]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 ref, run = os.path.join(work, "reference"), os.path.join(work, "killed")
 base = ["--preset", "smoke", "--variants", "coupled,quasi-steady", "--quiet"]
-failures = []
-
-
-def check(ok, what):
-    print(("ok: " if ok else "FAILED: ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-def rows(path):
-    try:
-        with open(path, "rb") as f:
-            return f.read().count(b"\n") - 1
-    except FileNotFoundError:
-        return 0
-
-
-def checkpoints(tag):
-    folder = os.path.join(run, "checkpoints")
-    if not os.path.isdir(folder):
-        return []
-    return sorted(f for f in os.listdir(folder) if f.startswith(tag + ".") and f.endswith(".ckpt"))
 
 
 def kill_when(args, condition, what):
-    """Starts truck_gust with args, SIGKILLs it once condition() holds; returns its log."""
-    log_path = os.path.join(work, "log-%d.txt" % len(os.listdir(work)))
-    with open(log_path, "w") as log:
-        p = subprocess.Popen([exe] + args, stdout=log, stderr=subprocess.STDOUT)
-        while p.poll() is None and not condition():
-            time.sleep(0.002)
-        if p.poll() is not None:
-            check(False, "%s: the run ended (rc %s) before the kill point" % (what, p.returncode))
-            return open(log_path).read()
-        p.send_signal(signal.SIGKILL)
-        p.wait()
-    check(p.returncode == -signal.SIGKILL, "%s: killed with SIGKILL" % what)
-    return open(log_path).read()
+    return kr.kill_when(exe, args, condition, what, work)
 
 
 def restart_until(condition, what):
@@ -83,29 +53,25 @@ coupled_csv = os.path.join(run, "coupled.csv")
 qs_csv = os.path.join(run, "quasi-steady.csv")
 # 1. before the first checkpoint (0.5 s = 25 rows at the smoke output interval of 0.02 s)
 kill_when(base + ["--out", run, "--checkpoint-interval", "0.5"], lambda: rows(coupled_csv) >= 10, "kill 1 (no checkpoint yet)")
-check(checkpoints("coupled") == [], "kill 1 came before the first checkpoint")
+check(checkpoints(run, "coupled") == [], "kill 1 came before the first checkpoint")
 # 2. the moment a checkpoint appears
-log = restart_until(lambda: len(checkpoints("coupled")) >= 1, "kill 2 (just after a checkpoint)")
+log = restart_until(lambda: len(checkpoints(run, "coupled")) >= 1, "kill 2 (just after a checkpoint)")
 check("starts from the beginning" in log, "restart 1 says the LES variant starts over")
 # 3. between checkpoints, then the newest is corrupted
 mark = rows(coupled_csv)
 restart_until(lambda: rows(coupled_csv) >= mark + 60, "kill 3 (between checkpoints)")
-newest = checkpoints("coupled")
+newest = checkpoints(run, "coupled")
 check(len(newest) == 2, "two checkpoints kept (%s)" % newest)
 path = os.path.join(run, "checkpoints", newest[-1])
-with open(path, "r+b") as f:
-    f.seek(os.path.getsize(path) // 2)
-    byte = f.read(1)
-    f.seek(-1, 1)
-    f.write(bytes([byte[0] ^ 0x5A]))
+kr.flip_byte(path)
 mark = rows(coupled_csv)
 log = restart_until(lambda: rows(coupled_csv) >= mark + 40, "kill 4 (after restarting past a corrupt checkpoint)")
 check("is corrupt" in log and newest[-1] in log, "restart 3 refuses the corrupt checkpoint, naming it")
 check("trying the one before it" in log, "restart 3 falls back to the checkpoint before")
 # 4. truncate the newest
-newest = checkpoints("coupled")
+newest = checkpoints(run, "coupled")
 path = os.path.join(run, "checkpoints", newest[-1])
-os.truncate(path, os.path.getsize(path) - 1000)
+kr.cut_short(path)
 log = restart_until(lambda: rows(qs_csv) >= 100, "kill 5 (in the quasi-steady variant)")
 check("is truncated" in log, "restart 4 refuses the truncated checkpoint")
 # 5. the last restart runs to the end

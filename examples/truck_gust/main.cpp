@@ -32,6 +32,7 @@
 #include <crosswind/vehicle/steering/paper_steering.hpp>
 
 #include "../common/driver_options.hpp"
+#include "../common/run_record.hpp"
 #include <crosswind/vehicle/tire.hpp>
 
 namespace cw = crosswind;
@@ -163,32 +164,7 @@ struct VariantCheckpoints {
   bool due(double t) const { return folder && t >= last + interval - 1e-9; }
 };
 
-// What a restart needs besides the case (which is DIR/case.toml).
-struct RunRecord {
-  std::string variants, sources, base_dir;
-  double checkpoint_interval = 0.0;
-};
-const char* run_record_tag = "run";
-
-void write_run_record(const std::string& folder, std::uint64_t hash, const RunRecord& r) {
-  cw::io::CheckpointWriter w;
-  w.put(r.variants);
-  w.put(r.sources);
-  w.put(r.base_dir);
-  w.put(r.checkpoint_interval);
-  std::filesystem::create_directories(folder);
-  cw::io::write_checkpoint(folder + "/run.ckpt", {hash, 0, 0.0, run_record_tag}, w);
-}
-
-RunRecord read_run_record(const std::string& folder, std::uint64_t hash) {
-  cw::io::CheckpointReader in = cw::io::read_checkpoint(folder + "/run.ckpt", hash, run_record_tag);
-  RunRecord r;
-  in.get(r.variants);
-  in.get(r.sources);
-  in.get(r.base_dir);
-  in.get(r.checkpoint_interval);
-  return r;
-}
+using cw::examples::RunRecord;
 
 // The run's progress line (LES variants: the flow's CFL and loads).
 template <class Aero>
@@ -377,9 +353,9 @@ int main(int argc, char** argv) {
       CROSSWIND_REQUIRE(std::filesystem::exists(case_file), "--restart {}: there is no run there (no {})", o.out,
                         case_file);
       config.merge_file(case_file);
-      record = read_run_record(o.out + "/checkpoints", cw::io::text_hash(config.dump()));
+      record = cw::examples::read_run_record(o.out + "/checkpoints", cw::io::text_hash(config.dump()));
       config.set_base_dir(record.base_dir);
-      o.variants = split_list(record.variants);
+      o.variants = split_list(record.setup);
       if (o.checkpoint_interval == 0.0) o.checkpoint_interval = record.checkpoint_interval;
     } else {
       const std::string preset = preset_toml(o.preset);
@@ -403,7 +379,7 @@ int main(int argc, char** argv) {
       // A new run in an old folder: the old checkpoints describe outputs about to be replaced.
       std::filesystem::remove_all(checkpoints);
       cw::io::write_text_atomically(o.out + "/case.toml", config.dump());
-      if (o.checkpoint_interval > 0.0) write_run_record(checkpoints, case_hash, record);
+      if (o.checkpoint_interval > 0.0) cw::examples::write_run_record(checkpoints, case_hash, record);
     }
 
     std::string md = "# truck_gust summary\n\n";

@@ -27,10 +27,13 @@ case.toml was edited is refused with a message.
 import filecmp
 import os
 import shutil
-import signal
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../support"))
+import kill_restart as kr  # noqa: E402
+from kill_restart import check, failures, rows  # noqa: E402
 
 exe, cases, work = sys.argv[1], sys.argv[2], sys.argv[3]
 shutil.rmtree(work, ignore_errors=True)
@@ -47,29 +50,11 @@ sets = [
     'velocity = [0.0, -0.2, 0.0], region_lo = [2.8, -1.2, -1.0], region_hi = [5.2, 2.2, 1.0]}]',
 ]
 base = [os.path.join(cases, "cylinder_re40.toml"), "--quiet"] + [a for s in sets for a in ("--set", s)]
-failures = []
 exempt = {"timing.csv"}
 
 
-def check(ok, what):
-    print(("ok: " if ok else "FAILED: ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-def rows(path):
-    try:
-        with open(path, "rb") as f:
-            return f.read().count(b"\n") - 1
-    except FileNotFoundError:
-        return 0
-
-
 def checkpoints():
-    folder = os.path.join(run, "checkpoints")
-    if not os.path.isdir(folder):
-        return []
-    return sorted(f for f in os.listdir(folder) if f.startswith("flow.") and f.endswith(".ckpt"))
+    return kr.checkpoints(run, "flow")
 
 
 def snapshots():
@@ -78,19 +63,7 @@ def snapshots():
 
 
 def kill_when(args, condition, what):
-    """Starts crosswind_case with args, SIGKILLs it once condition() holds; returns its log."""
-    log_path = os.path.join(work, "log-%d.txt" % len(os.listdir(work)))
-    with open(log_path, "w") as log:
-        p = subprocess.Popen([exe] + args, stdout=log, stderr=subprocess.STDOUT)
-        while p.poll() is None and not condition():
-            time.sleep(0.002)
-        if p.poll() is not None:
-            check(False, "%s: the run ended (rc %s) before the kill point" % (what, p.returncode))
-            return open(log_path).read()
-        p.send_signal(signal.SIGKILL)
-        p.wait()
-    check(p.returncode == -signal.SIGKILL, "%s: killed with SIGKILL" % what)
-    return open(log_path).read()
+    return kr.kill_when(exe, args, condition, what, work)
 
 
 def restart_until(condition, what):
@@ -116,11 +89,7 @@ restart_until(lambda: rows(history) >= mark + 0.3 * end_rows, "kill 3 (between c
 newest = checkpoints()
 check(len(newest) == 2, "two checkpoints kept (%s)" % newest)
 path = os.path.join(run, "checkpoints", newest[-1])
-with open(path, "r+b") as f:
-    f.seek(os.path.getsize(path) // 2)
-    byte = f.read(1)
-    f.seek(-1, 1)
-    f.write(bytes([byte[0] ^ 0x5A]))
+kr.flip_byte(path)
 # 4. the moment a snapshot appears, then the newest checkpoint is truncated
 mark = snapshots()
 log = restart_until(lambda: snapshots() > mark, "kill 4 (just after a snapshot, restarted past a corrupt checkpoint)")
@@ -128,7 +97,7 @@ check("is corrupt" in log and newest[-1] in log, "restart 3 refuses the corrupt 
 check("trying the one before it" in log, "restart 3 falls back to the checkpoint before")
 newest = checkpoints()
 path = os.path.join(run, "checkpoints", newest[-1])
-os.truncate(path, os.path.getsize(path) - 1000)
+kr.cut_short(path)
 # 5. a few steps before the end, after the last periodic checkpoint (t = 2.5 s)
 log = restart_until(lambda: rows(history) >= end_rows - 8, "kill 5 (near the end)")
 check("is truncated" in log, "restart 4 refuses the truncated checkpoint")
