@@ -30,7 +30,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../tests/support"))
 import kill_restart as kr  # noqa: E402
-from kill_restart import check, failures, rows  # noqa: E402
+from kill_restart import check, checkpoints, failures, rows  # noqa: E402
 
 exe, work = sys.argv[1], sys.argv[2]
 shutil.rmtree(work, ignore_errors=True)
