@@ -2,24 +2,42 @@
 # crosswind set-up: installs every dependency from Debian's packages, by package name.
 # Idempotent: a second run installs nothing and rebuilds nothing.
 #
-#   scripts/setup.sh            # packages + Kokkos (Serial+OpenMP) into .deps/kokkos
+#   scripts/setup.sh              # packages + Kokkos (Serial+OpenMP) into .deps/kokkos
+#                                 #   and a Serial-only Kokkos into .deps/kokkos-serial
+#   scripts/setup.sh --sanitize   # the same, but the Serial-only Kokkos is built even when
+#                                 #   the user names a Kokkos, and failing to build it fails
 #
 # Kokkos: if the user points CMake at one (Kokkos_ROOT or CMAKE_PREFIX_PATH in the
 # environment), that one is used and nothing is built. Otherwise Kokkos is built from
 # packages/kokkos of Debian's `trilinos` source package into .deps/kokkos (git-ignored).
 # If that fails, Debian's Serial-only binary package libtrilinos-kokkos-dev is installed.
+#
+# The Serial-only Kokkos in .deps/kokkos-serial is what the `sanitize` CMake preset builds
+# against (CMakePresets.json): with no OpenMP threads, AddressSanitizer and
+# UndefinedBehaviorSanitizer see one thread whose reports name the line that did it.
 set -euo pipefail
+
+sanitize=0
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) sanitize=1 ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 0 ;;
+    *) printf 'crosswind setup: unknown option %s (see --help)\n' "$arg" >&2; exit 2 ;;
+  esac
+done
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 deps="$root/.deps"
 prefix="$deps/kokkos"
+serial_prefix="$deps/kokkos-serial"
 log() { printf 'crosswind setup: %s\n' "$*"; }
 
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 
+# clang-14 and libclang-rt-14-dev: the libFuzzer targets (scripts/fuzz.sh).
 packages=(build-essential cmake dpkg-dev libeigen3-dev libfmt-dev libtomlplusplus-dev
-          libgtest-dev libbenchmark-dev python3 python3-matplotlib)
+          libgtest-dev libbenchmark-dev python3 python3-matplotlib clang-14 libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -32,20 +50,37 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # --- Kokkos -------------------------------------------------------------------------
+has_kokkos() {
+  compgen -G "$1/lib*/cmake/Kokkos/KokkosConfig.cmake" > /dev/null || [ -f "$1/KokkosConfig.cmake" ]
+}
+
 # A Kokkos the user points at: Kokkos_ROOT, or an entry of CMAKE_PREFIX_PATH, that holds a
 # KokkosConfig.cmake. (A CMAKE_PREFIX_PATH set for other packages does not count.)
+need_main=1
 for dir in ${Kokkos_ROOT:-} $(printf '%s' "${CMAKE_PREFIX_PATH:-}" | tr ':;' '  '); do
-  if compgen -G "$dir/lib*/cmake/Kokkos/KokkosConfig.cmake" > /dev/null || [ -f "$dir/KokkosConfig.cmake" ]; then
+  if has_kokkos "$dir"; then
     log "using the Kokkos in $dir"
-    exit 0
+    need_main=0
+    break
   fi
 done
-if [ -f "$prefix/lib/cmake/Kokkos/KokkosConfig.cmake" ] || [ -f "$prefix/lib64/cmake/Kokkos/KokkosConfig.cmake" ]; then
+if [ "$need_main" = 1 ] && has_kokkos "$prefix"; then
   log "Kokkos already built in $prefix"
-  exit 0
+  need_main=0
 fi
+# The Serial-only one goes with the one built here; beside a user's Kokkos only on request,
+# since that user was promised that nothing is built.
+need_serial=0
+if ! has_kokkos "$serial_prefix"; then
+  if [ "$sanitize" = 1 ] || [ "$need_main" = 1 ] || [ -d "$prefix" ]; then need_serial=1; fi
+elif [ "$sanitize" = 1 ]; then
+  log "Serial-only Kokkos already built in $serial_prefix"
+fi
+[ "$need_main" = 0 ] && [ "$need_serial" = 0 ] && exit 0
 
-build_kokkos_from_source() {
+# (The steps below chain with && or return: set -e does not act inside an `if ( ... )`.)
+# Fetches and extracts packages/kokkos of Debian's trilinos source into $deps/trilinos-src/src.
+fetch_kokkos_source() {
   local work="$deps/trilinos-src"
   local apt_dir="$work/apt"
   mkdir -p "$apt_dir/lists/partial" "$apt_dir/sources.list.d" "$apt_dir/archives/partial"
@@ -68,29 +103,58 @@ build_kokkos_from_source() {
               -o "APT::Sandbox::User=root")
   if ! ls "$work"/trilinos_*.orig.tar.* >/dev/null 2>&1; then
     log "fetching Debian's trilinos source package (Kokkos lives in packages/kokkos)"
-    apt-get "${opts[@]}" update -qq
-    (cd "$work" && apt-get "${opts[@]}" source --download-only -qq trilinos)
+    apt-get "${opts[@]}" update -qq || return 1
+    (cd "$work" && apt-get "${opts[@]}" source --download-only -qq trilinos) || return 1
   fi
   local tarball
-  tarball=$(ls "$work"/trilinos_*.orig.tar.* | head -n 1)
+  tarball=$(ls "$work"/trilinos_*.orig.tar.* | head -n 1) && [ -n "$tarball" ] || return 1
   local src="$work/src"
   if [ ! -d "$src/packages/kokkos" ]; then
-    rm -rf "$src" && mkdir -p "$src"
-    tar -xf "$tarball" -C "$src" --strip-components=1 --wildcards '*/packages/kokkos/*'
+    rm -rf "$src" && mkdir -p "$src" &&
+      tar -xf "$tarball" -C "$src" --strip-components=1 --wildcards '*/packages/kokkos/*' || { rm -rf "$src"; return 1; }
   fi
-  log "building Kokkos (Serial + OpenMP) into $prefix"
-  cmake -S "$src/packages/kokkos" -B "$work/build" -DCMAKE_BUILD_TYPE=Release \
-        -DCMAKE_INSTALL_PREFIX="$prefix" -DCMAKE_CXX_STANDARD=17 \
-        -DKokkos_ENABLE_SERIAL=ON -DKokkos_ENABLE_OPENMP=ON \
-        -DCMAKE_POSITION_INDEPENDENT_CODE=ON > "$work/configure.log"
-  cmake --build "$work/build" -j "$(nproc)" > "$work/build.log"
-  cmake --install "$work/build" > "$work/install.log"
 }
 
-if ( build_kokkos_from_source ); then
-  rm -rf "$deps/trilinos-src/build" "$deps/trilinos-src/src"
-  log "Kokkos built in $prefix"
-else
-  log "building Kokkos from source failed: falling back to Debian's Serial-only libtrilinos-kokkos-dev"
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends libtrilinos-kokkos-dev >/dev/null
+# build_kokkos <install prefix> <build folder name> <CMake options...>
+build_kokkos() {
+  local into=$1 name=$2
+  shift 2
+  local work="$deps/trilinos-src"
+  cmake -S "$work/src/packages/kokkos" -B "$work/$name" -DCMAKE_BUILD_TYPE=Release \
+        -DCMAKE_INSTALL_PREFIX="$into" -DCMAKE_CXX_STANDARD=17 \
+        -DCMAKE_POSITION_INDEPENDENT_CODE=ON "$@" > "$work/$name-configure.log" &&
+    cmake --build "$work/$name" -j "$(nproc)" > "$work/$name-build.log" &&
+    cmake --install "$work/$name" > "$work/$name-install.log"
+}
+
+mkdir -p "$deps/trilinos-src"
+fetched=0
+if ( fetch_kokkos_source ); then fetched=1; fi
+
+if [ "$need_main" = 1 ]; then
+  log "building Kokkos (Serial + OpenMP) into $prefix"
+  if [ "$fetched" = 1 ] && ( build_kokkos "$prefix" build -DKokkos_ENABLE_SERIAL=ON -DKokkos_ENABLE_OPENMP=ON ); then
+    log "Kokkos built in $prefix"
+  else
+    rm -rf "$prefix"
+    log "building Kokkos from source failed: falling back to Debian's Serial-only libtrilinos-kokkos-dev"
+    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends libtrilinos-kokkos-dev >/dev/null
+  fi
 fi
+
+serial_failed=0
+if [ "$need_serial" = 1 ]; then
+  log "building Kokkos (Serial only, for the sanitize preset) into $serial_prefix"
+  if [ "$fetched" = 1 ] && ( build_kokkos "$serial_prefix" build-serial -DKokkos_ENABLE_SERIAL=ON -DKokkos_ENABLE_OPENMP=OFF ); then
+    log "Serial-only Kokkos built in $serial_prefix"
+  else
+    rm -rf "$serial_prefix"
+    serial_failed=1
+    log "building the Serial-only Kokkos failed (logs in $deps/trilinos-src); the sanitize preset needs it"
+  fi
+fi
+
+# The source and the builds are large; the tarball stays so that a rerun needs no network.
+rm -rf "$deps/trilinos-src/build" "$deps/trilinos-src/build-serial" "$deps/trilinos-src/src"
+if [ "$serial_failed" = 1 ] && [ "$sanitize" = 1 ]; then exit 1; fi
+exit 0
