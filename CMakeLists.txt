@@ -8,10 +8,21 @@ include(CMakePackageConfigHelpers)
 option(CROSSWIND_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(CROSSWIND_BUILD_EXAMPLES "Build the example drivers" ${PROJECT_IS_TOP_LEVEL})
 option(CROSSWIND_BUILD_BENCHMARKS "Build the Google Benchmark executables" ${PROJECT_IS_TOP_LEVEL})
+# Compile-only checks of the headers (tests/headers); the sanitize preset leaves them out,
+# as nothing of them runs for a sanitizer to watch.
+option(CROSSWIND_BUILD_HEADER_CHECKS "Build the header self-containment and compile-fail tests" ON)
+option(CROSSWIND_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (Clang only; scripts/fuzz.sh)" OFF)
+# The sanitize preset wants one thread, so that a report names the line and not a worker.
+option(CROSSWIND_REQUIRE_SERIAL_KOKKOS "Stop unless the Kokkos found has the Serial backend only" OFF)
 
 # Dependencies. A Kokkos named by the user (Kokkos_ROOT, CMAKE_PREFIX_PATH) wins; otherwise
 # the one scripts/setup.sh built into .deps/kokkos; otherwise a system Kokkos.
 find_package(Kokkos REQUIRED HINTS "${PROJECT_SOURCE_DIR}/.deps/kokkos")
+if(CROSSWIND_REQUIRE_SERIAL_KOKKOS AND NOT Kokkos_DEVICES STREQUAL "SERIAL")
+  message(FATAL_ERROR "CROSSWIND_REQUIRE_SERIAL_KOKKOS: the Kokkos in ${Kokkos_DIR} has the backends "
+                      "'${Kokkos_DEVICES}'; run scripts/setup.sh --sanitize to build the Serial-only one "
+                      "into .deps/kokkos-serial")
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
@@ -64,4 +75,7 @@ if(CROSSWIND_BUILD_TESTS)
 endif()
 if(CROSSWIND_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(CROSSWIND_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

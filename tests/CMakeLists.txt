@@ -7,6 +7,9 @@ target_include_directories(crosswind_test_main PUBLIC "${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(crosswind_test_main PUBLIC
   CROSSWIND_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
+# The sanitize preset sets unit;verification: it builds only the executables it runs.
+set(CROSSWIND_TEST_LABELS "" CACHE STRING "Build only the test executables of these labels (empty: all)")
+
 # crosswind_add_test(NAME SOURCES a.cpp b.cpp LABELS unit)
 # One executable per call, one label per executable (unit, verification, ...); each
 # GoogleTest case becomes a CTest test carrying the label.
@@ -15,6 +18,9 @@ function(crosswind_add_test name)
   list(LENGTH arg_LABELS n_labels)
   if(NOT n_labels EQUAL 1)
     message(FATAL_ERROR "crosswind_add_test(${name}): give exactly one label (got '${arg_LABELS}')")
+  endif()
+  if(CROSSWIND_TEST_LABELS AND NOT arg_LABELS IN_LIST CROSSWIND_TEST_LABELS)
+    return()
   endif()
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE crosswind_test_main)
@@ -28,7 +34,9 @@ add_subdirectory(packaging)
 add_subdirectory(tire)
 add_subdirectory(io)
 add_subdirectory(grid)
-add_subdirectory(headers)
+if(CROSSWIND_BUILD_HEADER_CHECKS)
+  add_subdirectory(headers)
+endif()
 add_subdirectory(poisson)
 add_subdirectory(flow)
 add_subdirectory(les)

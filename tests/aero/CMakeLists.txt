@@ -7,6 +7,8 @@ crosswind_add_test(test_aero
 crosswind_add_test(test_aero_verification
   SOURCES test_strip_theory.cpp test_fit.cpp test_mirror.cpp test_les_provider.cpp
   LABELS verification)
-add_dependencies(test_aero test_aero_verification)
+if(TARGET test_aero AND TARGET test_aero_verification)
+  add_dependencies(test_aero test_aero_verification)
+endif()
 
 # The compile-fail test of the contract checker lives in tests/headers (compile_fail.aero_provider_without_evaluate).

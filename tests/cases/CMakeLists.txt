@@ -1,6 +1,8 @@
 # The flow case files (coupling/flow_case.hpp) and the case runner (examples/crosswind_case).
 crosswind_add_test(test_flow_case SOURCES test_flow_case.cpp LABELS unit)
-target_compile_definitions(test_flow_case PRIVATE CROSSWIND_CASES_DIR="${PROJECT_SOURCE_DIR}/examples/cases")
+if(TARGET test_flow_case)
+  target_compile_definitions(test_flow_case PRIVATE CROSSWIND_CASES_DIR="${PROJECT_SOURCE_DIR}/examples/cases")
+endif()
 
 if(TARGET crosswind_case)
   # End to end through the executable: the runner's Taylor–Green error equals the library
