@@ -102,9 +102,9 @@ SweepSpec read_sweep(const cw::io::CaseConfig& c, const TruckGustCase& k) {
   s.spinup = c.number("sweep.spinup");
   s.turn_rate = c.number("sweep.turn_rate");
   s.average = c.number("sweep.average");
-  s.fit_degree = static_cast<int>(c.integer("sweep.fit_degree"));
-  s.slices = static_cast<int>(c.integer("sweep.slices"));
-  s.surface_interval = static_cast<int>(c.integer("sweep.surface_interval"));
+  s.fit_degree = c.integer("sweep.fit_degree");
+  s.slices = c.integer("sweep.slices");
+  s.surface_interval = c.integer("sweep.surface_interval");
   CROSSWIND_REQUIRE(!s.beta_deg.empty(), "sweep.beta_deg must list at least one angle");
   for (std::size_t i = 0; i < s.beta_deg.size(); ++i)
     CROSSWIND_REQUIRE(s.beta_deg[i] >= 0.0 && s.beta_deg[i] < 90.0 && (i == 0 || s.beta_deg[i] > s.beta_deg[i - 1]),

@@ -74,3 +74,29 @@ TEST(CaseConfig, DumpReadsBackToTheSameValues) {
   EXPECT_EQ(d.string("run.name"), "with \"quotes\"");
   EXPECT_EQ(d.dump(), c.dump());
 }
+
+// 2^53 + 1 has no double: toml++'s value<double>() is then empty, and reading it anyway was
+// undefined behaviour (an empty std::optional dereferenced; found for the fuzz target,
+// tests/fuzz). A real key takes such an integer rounded; a message prints it exactly.
+TEST(CaseConfig, IntegersBeyondTwoToThe53AreNumbers) {
+  CaseConfig c(schema);
+  c.merge_text("[run]\nduration = 9007199254740993\nflags = [9007199254740993, 1]\n", "big");
+  EXPECT_EQ(c.number("run.duration"), 9007199254740992.0);
+  EXPECT_EQ(c.numbers("run.flags").front(), 9007199254740992.0);
+  const std::string what = crosswind::test::error_of([&] { c.set("run.name=9007199254740993"); });
+  EXPECT_NE(what.find("case key 'run.name' must be like its default (the string \"a\"), got the number "
+                      "9007199254740993"),
+            std::string::npos)
+      << what;
+}
+
+// A count read into an int: 2^32 + 16 cells used to become 16 cells.
+TEST(CaseConfig, IntegersBeyondAnIntAreErrors) {
+  CaseConfig c(schema);
+  c.set("run.steps=4294967312");
+  const std::string what = crosswind::test::error_of([&] { (void)c.integer("run.steps"); });
+  EXPECT_NE(what.find("case key 'run.steps' must be an integer from -2147483648 to 2147483647, it is the number "
+                      "4294967312"),
+            std::string::npos)
+      << what;
+}

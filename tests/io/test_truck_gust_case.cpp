@@ -48,6 +48,7 @@ TEST(TruckGustCase, BadValuesNameTheirKey) {
   EXPECT_NE(message("gust.width=0").find("gust.width"), std::string::npos);
   EXPECT_NE(message("run.output_interval=0.01234").find("run.output_interval"), std::string::npos);
   EXPECT_NE(message("aero.strip.slices=0").find("aero.strip.slices"), std::string::npos);
+  EXPECT_NE(message("les.cells_x=4294967312").find("case key 'les.cells_x' must be an integer from"), std::string::npos);
   const std::string motion = message("les.mesh_motion=ale");
   EXPECT_NE(motion.find("les.mesh_motion"), std::string::npos);
   EXPECT_NE(motion.find("rotating_frame"), std::string::npos);  // names the allowed values

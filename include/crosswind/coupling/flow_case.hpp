@@ -14,6 +14,8 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -304,7 +306,7 @@ inline Point read_point(const toml::node* n, const std::string& key, const std::
   for (std::size_t i = 0; i < 3; ++i) {
     const toml::node* e = a->get(i);
     if (!e->is_number()) throw Error(fmt::format("case key '{}': {} must hold numbers", key, where));
-    p[i] = *e->value<double>();
+    p[i] = io::toml_number(*e);
     if (!std::isfinite(p[i])) throw Error(fmt::format("case key '{}': {} must be finite", key, where));
   }
   return p;
@@ -324,7 +326,7 @@ inline void read_flow_field(const io::CaseConfig& c, const toml::table& table, c
       return *a;
     }
     void operator()(double* x) const { *x = c.number(key); }
-    void operator()(int* x) const { *x = static_cast<int>(c.integer(key)); }
+    void operator()(int* x) const { *x = c.integer(key); }
     void operator()(bool* x) const { *x = c.boolean(key); }
     void operator()(std::string* x) const { *x = c.string(key); }
     void operator()(Point* p) const { *p = read_point(table.at_path(key).node(), key, "the value"); }
@@ -344,8 +346,10 @@ inline void read_flow_field(const io::CaseConfig& c, const toml::table& table, c
     void operator()(std::vector<int>* v) const {
       v->clear();
       for (const auto& e : array()) {
-        if (!e.is_integer()) throw Error(fmt::format("case key '{}' must hold integers only", key));
-        v->push_back(static_cast<int>(*e.value<int64_t>()));
+        const std::optional<int> i = io::toml_int(e);
+        if (!i) throw Error(fmt::format("case key '{}' must hold integers only (from {} to {})", key,
+                                        std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+        v->push_back(*i);
       }
     }
   };

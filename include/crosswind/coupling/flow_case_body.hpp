@@ -15,6 +15,8 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <set>
 #include <string>
 #include <variant>
@@ -229,12 +231,14 @@ inline BodySpec read_body_spec(const toml::table& t, std::size_t index, const st
       const std::function<void(const std::string&)>& fail;
       void operator()(double* x) const {
         if (!n.is_number()) fail(fmt::format("{} must be a number, it is {}", key, io::toml_kind(n)));
-        *x = *n.value<double>();
+        *x = io::toml_number(n);
         if (!std::isfinite(*x)) fail(fmt::format("{} must be finite", key));
       }
       void operator()(int* x) const {
-        if (!n.is_integer()) fail(fmt::format("{} must be an integer, it is {}", key, io::toml_kind(n)));
-        *x = static_cast<int>(*n.value<int64_t>());
+        const std::optional<int> i = io::toml_int(n);
+        if (!i) fail(fmt::format("{} must be an integer from {} to {}, it is {}", key, std::numeric_limits<int>::min(),
+                                 std::numeric_limits<int>::max(), io::toml_kind(n)));
+        *x = *i;
       }
       void operator()(bool* x) const {
         if (!n.is_boolean()) fail(fmt::format("{} must be true or false, it is {}", key, io::toml_kind(n)));
@@ -251,7 +255,7 @@ inline BodySpec read_body_spec(const toml::table& t, std::size_t index, const st
         for (std::size_t i = 0; i < 3; ++i) {
           const toml::node* e = a->get(i);
           if (!e->is_number()) fail(fmt::format("{} must hold numbers, entry {} is {}", key, i, io::toml_kind(*e)));
-          (*p)[i] = *e->value<double>();
+          (*p)[i] = io::toml_number(*e);
           if (!std::isfinite((*p)[i])) fail(fmt::format("{} must be finite", key));
         }
       }

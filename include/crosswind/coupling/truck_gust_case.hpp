@@ -269,7 +269,7 @@ inline void read_field(const io::CaseConfig& c, const Field& f) {
     const io::CaseConfig& c;
     const char* key;
     void operator()(double* x) const { *x = c.number(key); }
-    void operator()(int* x) const { *x = static_cast<int>(c.integer(key)); }
+    void operator()(int* x) const { *x = c.integer(key); }
     void operator()(bool* x) const { *x = c.boolean(key); }
     void operator()(std::string* x) const { *x = c.string(key); }
     void operator()(Path p) const { *p.value = c.path(key); }

@@ -7,6 +7,8 @@
 /// the default has, with a value of the same kind, so a misspelt key or a string where a
 /// number belongs ends the run with a message naming the key and where it came from.
 
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -18,14 +20,31 @@
 
 namespace crosswind::io {
 
+/// The value of a number node (integer or floating point) as a double. Not `value<double>()`:
+/// toml++ gives no value for an integer beyond 2^53, which has no exact double; a case
+/// takes it rounded, as it takes a decimal literal.
+inline double toml_number(const toml::node& n) {
+  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+  return n.as_floating_point()->get();
+}
+
+/// The value of an integer node that fits an int (the counts of a case); none otherwise, so
+/// that 2^32 + 16 cells is an error and not 16 cells.
+inline std::optional<int> toml_int(const toml::node& n) {
+  const auto* i = n.as_integer();
+  if (i == nullptr || i->get() < std::numeric_limits<int>::min() || i->get() > std::numeric_limits<int>::max())
+    return std::nullopt;
+  return static_cast<int>(i->get());
+}
+
 /// What a TOML value is, for error messages ("a table", "the number 3", …).
 inline std::string toml_kind(const toml::node& n) {
   switch (n.type()) {
   case toml::node_type::table: return "a table";
   case toml::node_type::array: return "an array";
   case toml::node_type::string: return fmt::format("the string \"{}\"", *n.value<std::string>());
-  case toml::node_type::integer:
-  case toml::node_type::floating_point: return fmt::format("the number {}", *n.value<double>());
+  case toml::node_type::integer: return fmt::format("the number {}", n.as_integer()->get());
+  case toml::node_type::floating_point: return fmt::format("the number {}", n.as_floating_point()->get());
   case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
   default: return "a date/time";
   }
@@ -96,12 +115,15 @@ public:
 
   double number(const std::string& key) const {
     const toml::node& n = node(key);
-    if (auto v = n.value<double>(); v && n.is_number()) return *v;
+    if (n.is_number()) return toml_number(n);
     throw Error(fmt::format("case key '{}' must be a number, it is {}", key, kind(n)));
   }
-  long integer(const std::string& key) const {
+  int integer(const std::string& key) const {
     const toml::node& n = node(key);
-    if (n.is_integer()) return static_cast<long>(*n.value<int64_t>());
+    if (const std::optional<int> i = toml_int(n)) return *i;
+    if (n.is_integer())
+      throw Error(fmt::format("case key '{}' must be an integer from {} to {}, it is {}", key,
+                              std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), kind(n)));
     throw Error(fmt::format("case key '{}' must be an integer, it is {}", key, kind(n)));
   }
   bool boolean(const std::string& key) const {
@@ -121,7 +143,7 @@ public:
     std::vector<double> out;
     for (const auto& e : *a) {
       CROSSWIND_REQUIRE(e.is_number(), "case key '{}' must hold numbers only", key);
-      out.push_back(*e.value<double>());
+      out.push_back(toml_number(e));
     }
     return out;
   }
@@ -217,7 +239,8 @@ private:
       if (existing->is_floating_point() && v.is_integer())
         into.insert_or_assign(k.str(), static_cast<double>(*v.value<int64_t>()));
       else
-        v.visit([&](const auto& value) { into.insert_or_assign(k.str(), value); });
+        // A lambda may not capture a structured binding before C++20 (Clang rejects it).
+        v.visit([&into, name = k.str()](const auto& value) { into.insert_or_assign(name, value); });
     }
   }
 
