@@ -14,7 +14,8 @@
 ///  - anything else is a binary file whose size does not match its count: truncated.
 /// Facet normals are read but not used (the corner order and the enclosed volume orient
 /// the surface, triangle_surface.hpp). Every error is a crosswind::Error that names the
-/// file and the problem (with the line for ASCII).
+/// file and the problem (with the line for ASCII). `parse_stl_triangles` reads the same
+/// formats from memory (the file reader's parser; the fuzz target's entry point).
 
 #include <algorithm>
 #include <cstdint>
@@ -24,6 +25,7 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -39,7 +41,7 @@ namespace detail {
 /// Whitespace-separated tokens of an ASCII STL with their line numbers.
 class StlTokens {
 public:
-  StlTokens(const std::string& text, const std::string& path) : text_(text), path_(path) {}
+  StlTokens(std::string_view text, const std::string& path) : text_(text), path_(path) {}
 
   bool at_end() {
     skip_space();
@@ -50,7 +52,7 @@ public:
     skip_space();
     const std::size_t start = pos_;
     while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
-    return text_.substr(start, pos_ - start);
+    return std::string(text_.substr(start, pos_ - start));
   }
   void expect(const char* word) {
     const std::string t = next();
@@ -79,13 +81,13 @@ private:
       ++pos_;
     }
   }
-  const std::string& text_;
+  std::string_view text_;
   const std::string& path_;
   std::size_t pos_ = 0;
   int line_ = 1;
 };
 
-inline std::vector<Triangle> parse_ascii_stl(const std::string& text, const std::string& path) {
+inline std::vector<Triangle> parse_ascii_stl(std::string_view text, const std::string& path) {
   StlTokens in(text, path);
   std::vector<Triangle> triangles;
   while (!in.at_end()) {
@@ -130,7 +132,7 @@ inline double read_le_f32(const unsigned char* p) {
   return static_cast<double>(f);
 }
 
-inline std::vector<Triangle> parse_binary_stl(const std::string& bytes, const std::string& path) {
+inline std::vector<Triangle> parse_binary_stl(std::string_view bytes, const std::string& path) {
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   const std::uint64_t count = read_le_u32(data + 80);
   CROSSWIND_REQUIRE(count > 0, "'{}': the binary STL holds no triangles", path);
@@ -145,13 +147,32 @@ inline std::vector<Triangle> parse_binary_stl(const std::string& bytes, const st
 }
 
 /// True when the text's first word is `solid`.
-inline bool starts_with_solid(const std::string& text) {
+inline bool starts_with_solid(std::string_view text) {
   std::size_t p = 0;
   while (p < text.size() && (text[p] == ' ' || text[p] == '\t' || text[p] == '\r' || text[p] == '\n')) ++p;
   return text.compare(p, 5, "solid") == 0;
 }
 
 } // namespace detail
+
+/// \brief The triangles of an STL held in memory: `bytes` is the whole file, `name` names
+/// it in messages. The same checks and messages as `read_stl_triangles`.
+inline std::vector<Triangle> parse_stl_triangles(std::string_view bytes, const std::string& name) {
+  CROSSWIND_REQUIRE(!bytes.empty(), "'{}': the STL file is empty", name);
+  const std::uint64_t size = bytes.size();
+  const std::uint64_t count =
+      size >= 84 ? detail::read_le_u32(reinterpret_cast<const unsigned char*>(bytes.data()) + 80) : 0;
+  if (size >= 84 && size == 84 + 50 * count) return detail::parse_binary_stl(bytes, name);
+  const bool text = detail::starts_with_solid(bytes) && bytes.find('\0') >= std::min<std::size_t>(bytes.size(), 1024);
+  if (text) return detail::parse_ascii_stl(bytes, name);
+  CROSSWIND_REQUIRE(size >= 84,
+                    "'{}': not an STL file: {} bytes, neither ASCII (no leading 'solid') nor binary (shorter than "
+                    "the 84-byte header)",
+                    name, size);
+  throw Error(fmt::format("'{}': truncated or corrupt binary STL: the header announces {} triangles, which take "
+                          "84 + 50·{} = {} bytes, but the file has {} bytes",
+                          name, count, count, 84 + 50 * count, size));
+}
 
 /// \brief The triangles of the STL file `path` (ASCII or binary, told from the contents).
 /// Checks the file and its syntax only; the surface checks are `TriangleSurface`'s.
@@ -160,20 +181,7 @@ inline std::vector<Triangle> read_stl_triangles(const std::string& path) {
   CROSSWIND_REQUIRE(in.is_open(), "cannot read STL file '{}': it does not exist or is not readable", path);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CROSSWIND_REQUIRE(!in.bad(), "cannot read STL file '{}': reading failed", path);
-  CROSSWIND_REQUIRE(!bytes.empty(), "'{}': the STL file is empty", path);
-  const std::uint64_t size = bytes.size();
-  const std::uint64_t count =
-      size >= 84 ? detail::read_le_u32(reinterpret_cast<const unsigned char*>(bytes.data()) + 80) : 0;
-  if (size >= 84 && size == 84 + 50 * count) return detail::parse_binary_stl(bytes, path);
-  const bool text = detail::starts_with_solid(bytes) && bytes.find('\0') >= std::min<std::size_t>(bytes.size(), 1024);
-  if (text) return detail::parse_ascii_stl(bytes, path);
-  CROSSWIND_REQUIRE(size >= 84,
-                    "'{}': not an STL file: {} bytes, neither ASCII (no leading 'solid') nor binary (shorter than "
-                    "the 84-byte header)",
-                    path, size);
-  throw Error(fmt::format("'{}': truncated or corrupt binary STL: the header announces {} triangles, which take "
-                          "84 + 50·{} = {} bytes, but the file has {} bytes",
-                          path, count, count, 84 + 50 * count, size));
+  return parse_stl_triangles(bytes, path);
 }
 
 /// \brief Reads the STL file `path` into a checked, outward-oriented `TriangleSurface`.
