@@ -92,4 +92,15 @@ TEST(StlErrors, NoTriangles) {
   EXPECT_TRUE(contains(read_error("solid empty\nendsolid empty\n"), "the surface has no triangles"));
 }
 
+// The in-memory parser (the fuzz target's entry point) reads what the file reader reads and
+// names its source as given.
+TEST(StlErrors, FromMemory) {
+  const auto cube_tris = crosswind::test::cube_triangles({0.0, 0.0, 0.0}, 1.0);
+  EXPECT_EQ(body::parse_stl_triangles(cube, "cube.stl").size(), 12u);
+  EXPECT_EQ(body::parse_stl_triangles(crosswind::test::binary_stl(cube_tris), "cube.stl").size(), 12u);
+  const std::string message = error_of([] { body::parse_stl_triangles("xyz", "bytes in memory"); });
+  EXPECT_TRUE(contains(message, "'bytes in memory': not an STL file: 3 bytes")) << message;
+  EXPECT_TRUE(contains(error_of([] { body::parse_stl_triangles("", "nothing"); }), "'nothing': the STL file is empty"));
+}
+
 } // namespace
