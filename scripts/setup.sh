@@ -57,10 +57,12 @@ has_kokkos() {
 # A Kokkos the user points at: Kokkos_ROOT, or an entry of CMAKE_PREFIX_PATH, that holds a
 # KokkosConfig.cmake. (A CMAKE_PREFIX_PATH set for other packages does not count.)
 need_main=1
+user_kokkos=0
 for dir in ${Kokkos_ROOT:-} $(printf '%s' "${CMAKE_PREFIX_PATH:-}" | tr ':;' '  '); do
   if has_kokkos "$dir"; then
     log "using the Kokkos in $dir"
     need_main=0
+    user_kokkos=1
     break
   fi
 done
@@ -72,7 +74,7 @@ fi
 # since that user was promised that nothing is built.
 need_serial=0
 if ! has_kokkos "$serial_prefix"; then
-  if [ "$sanitize" = 1 ] || [ "$need_main" = 1 ] || [ -d "$prefix" ]; then need_serial=1; fi
+  if [ "$sanitize" = 1 ] || [ "$user_kokkos" = 0 ]; then need_serial=1; fi
 elif [ "$sanitize" = 1 ]; then
   log "Serial-only Kokkos already built in $serial_prefix"
 fi
