@@ -143,7 +143,7 @@ std::string preset_toml(const std::string& name) {
     return "[les]\ncells_x = 32\ncells_y = 16\ncells_z = 16\nstretch_ratio = 4.0\ndt = 0.004\n"
            "[sweep]\nbeta_deg = [0.0, 15.0, 30.0]\ninitial_spinup = 0.4\nspinup = 0.2\naverage = 0.4\nfit_degree = 3\n"
            "slices = 12\nsurface_interval = 5\n";
-  throw cw::Error(fmt::format("--preset: unknown preset '{}' (default, smoke)", name));
+  throw cw::examples::unknown_choice("preset", name, {"default", "smoke"});
 }
 
 using Options = cw::examples::DriverOptions;
@@ -265,8 +265,6 @@ int main(int argc, char** argv) {
       fmt::print("{}\n", config.dump());
       return 0;
     }
-    std::filesystem::create_directories(o.out);
-    std::ofstream(o.out + "/case.toml") << config.dump();
 
     using Flow = cw::coupling::TruckGustFlow;
     using Mem = Flow::memory_space;
@@ -280,6 +278,18 @@ int main(int argc, char** argv) {
                   "V_R {:.3f} m/s, {} angles",
                   grid.cells(0), grid.cells(1), grid.cells(2), grid.cells(0) * grid.cells(1) * grid.cells(2), h[0], h[1],
                   h[2], k.les.dt, sw.speed, sw.beta_deg.size());
+    // The CFL number of les.dt in the uniform stream, before the run (its guard, les.cfl_limit,
+    // also sees the body's accelerations): V_R turned by each angle over the finest cells.
+    double rate = 0.0;
+    for (double b : sw.beta_deg)
+      rate = std::max(rate, sw.speed * (std::cos(b * deg) / h[0] + std::sin(b * deg) / h[1]) +
+                                2.0 * k.les.nu * (1.0 / (h[0] * h[0]) + 1.0 / (h[1] * h[1]) + 1.0 / (h[2] * h[2])));
+    if (k.les.dt * rate > k.les.cfl_limit)
+      throw cw::Error(fmt::format("les.dt = {} s is above the stability limit: the stream of V_R = {:.3g} m/s over the "
+                                  "finest cells ({:.3g} x {:.3g} m) gives a CFL number of {:.3g}, above les.cfl_limit = "
+                                  "{}; les.dt must be at most {:.3g} s",
+                                  k.les.dt, sw.speed, h[0], h[1], k.les.dt * rate, k.les.cfl_limit,
+                                  k.les.cfl_limit / rate));
     const cw::coupling::TruckGustBody body(k, grid);
     const cw::coupling::TruckGustBodyFrame frame = cw::coupling::truck_gust_body_frame(k);
     Flow flow = cw::coupling::truck_gust_flow(k, grid);
@@ -326,6 +336,10 @@ int main(int argc, char** argv) {
       tri_x[t] = cx - frame.cg.x;                          // body x from the CG
     }
 
+    // Every check passed (the grid, the body, the forcing built): the first output.
+    cw::examples::prepare_output_folder(o.out);
+    std::ofstream(o.out + "/case.toml") << config.dump();
+
     Exec exec;
     Flow::field_type box_wall("yaw_sweep::box_wall", flow.wall_distance().extent(0), flow.wall_distance().extent(1),
                               flow.wall_distance().extent(2));
@@ -342,11 +356,16 @@ int main(int argc, char** argv) {
     auto step = [&]() {
       const cw::flow::StepStatus status = flow.step(exec, dt, forcing);
       forcing.extend_pressure(exec, flow.fields().p);
+      // The blow-up guard: local_cfl's one reduction also trips on a value that is not finite.
       const double cfl = flow.local_cfl(exec, dt);
-      CROSSWIND_REQUIRE(std::isfinite(cfl) && cfl <= k.les.cfl_limit,
-                        "yaw sweep: the CFL number reached {:.3g} at flow time {} s (limit les.cfl_limit = {}); lower "
-                        "les.dt (now {} s) or refine less",
-                        cfl, flow.time(), k.les.cfl_limit, dt);
+      if (!(cfl <= k.les.cfl_limit)) {
+        const auto d = flow.diagnose(dt);
+        const std::string what = d.quantity == "CFL" ? fmt::format("the CFL number reached {:.3g} (limit les.cfl_limit = {})",
+                                                                   cfl, k.les.cfl_limit)
+                                                     : fmt::format("the flow blew up: {} = {}", d.quantity, d.value);
+        throw cw::Error(fmt::format("yaw sweep: {} in flow step {} (flow time {} s) {}; lower les.dt (now {} s) or refine less",
+                                    what, flow.steps(), flow.time(), d.where(), dt));
+      }
       return status;
     };
 

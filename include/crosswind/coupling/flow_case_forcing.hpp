@@ -20,9 +20,17 @@
 /// surface of the body (body/surface_mesher.hpp) at the finest cell width of the grid near
 /// it (at least 1/200 of the body's extent).
 ///
+/// Checkpoints (run_flow_case): `save_state` writes each body's CSV length, .pvd entries and
+/// forcing state (ibm::DirectForcing::save_state: pose, last loads, momentum of the forced
+/// points) and the last step recorded; constructed with a checkpoint reader, the bodies
+/// continue from it. Their distance fields are not saved: the forcing's are recomputed from
+/// the restored pose at its next call, and the wall distance the SGS model reads is the
+/// solver's (LesSolver::save_state writes it).
+///
 /// It depends on the memory space only, not on the solver's policies (compiled once per
 /// translation unit of the case runner).
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,6 +50,7 @@
 #include <crosswind/grid/staggered_fields.hpp>
 #include <crosswind/ibm/direct_forcing.hpp>
 #include <crosswind/ibm/surface_loads.hpp>
+#include <crosswind/io/checkpoint.hpp>
 #include <crosswind/io/csv.hpp>
 #include <crosswind/io/pvd_collection.hpp>
 
@@ -57,7 +66,14 @@ public:
   using field_type = grid::Field<double, MemorySpace>;
 
   /// Builds the forcings (errors, e.g. a body outside the domain, name the body).
-  CaseBodies(const FlowCase& k, const grid_type& grid, const std::string& out_dir) : specs_(k.bodies) {
+  /// \param resume a checkpoint to continue from, at the bodies' part of it (read here)
+  CaseBodies(const FlowCase& k, const grid_type& grid, const std::string& out_dir, io::CheckpointReader* resume = nullptr)
+      : specs_(k.bodies) {
+    if (resume) {
+      const auto n = resume->get<std::uint64_t>();
+      CROSSWIND_REQUIRE(n == specs_.size(), "{}: the checkpoint has {} bodies, the case {}", resume->origin(), n,
+                        specs_.size());
+    }
     for (std::size_t i = 0; i < specs_.size(); ++i) {
       const BodySpec& s = specs_[i];
       try {
@@ -92,15 +108,52 @@ public:
           }
         }
         surface_of_.push_back(s.kind == BodyKind::stl ? surfaces_.back().get() : meshes_.back().get());  // may be null
-        pvd_.push_back(std::make_unique<io::PvdCollection>(out_dir + "/body_" + s.name + ".pvd"));
       } catch (const std::exception& e) {
         throw Error(fmt::format("body[{}] '{}': {}", i, s.name, e.what()));
       }
-      std::vector<std::string> names{"t", "fx", "fy", "fz", "mx", "my", "mz"};
-      if (loads_.back()) names.insert(names.end(), {"fx_surface", "fy_surface", "fz_surface"});
-      if (s.has_coefficients()) names.insert(names.end(), {"cx", "cy", "cz"});
-      csv_.push_back(std::make_unique<io::CsvWriter>(out_dir + "/body_" + s.name + ".csv", names));
     }
+    // The outputs only once every body is built: a body that fails leaves the folder as it
+    // was. No out_dir: a check of the bodies only (check_case_bodies), no outputs.
+    if (out_dir.empty()) return;
+    if (!specs_.empty()) std::filesystem::create_directories(out_dir);
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+      const BodySpec& s = specs_[i];
+      pvd_.push_back(std::make_unique<io::PvdCollection>(out_dir + "/body_" + s.name + ".pvd"));
+      std::vector<std::string> names{"t", "fx", "fy", "fz", "mx", "my", "mz"};
+      if (loads_[i]) names.insert(names.end(), {"fx_surface", "fy_surface", "fz_surface"});
+      if (s.has_coefficients()) names.insert(names.end(), {"cx", "cy", "cz"});
+      const std::string csv = out_dir + "/body_" + s.name + ".csv";
+      if (!resume) {
+        csv_.push_back(std::make_unique<io::CsvWriter>(csv, names));
+        continue;
+      }
+      csv_.push_back(std::make_unique<io::CsvWriter>(csv, names, 10, resume->get<std::uint64_t>()));
+      std::vector<io::PvdCollection::Entry> entries(resume->get<std::uint64_t>());
+      for (auto& e : entries) {
+        resume->get(e.time);
+        resume->get(e.file);
+      }
+      pvd_.back()->assign(std::move(entries));
+      forcings_.back().restore_state(*resume);
+    }
+    if (resume) resume->get(last_recorded_);
+  }
+
+  /// Writes each body's CSV length, .pvd entries and forcing state, then the last step
+  /// recorded, in the order the resuming constructor reads them.
+  void save_state(io::CheckpointWriter& out) const {
+    out.put(static_cast<std::uint64_t>(forcings_.size()));
+    for (std::size_t i = 0; i < forcings_.size(); ++i) {
+      out.put(csv_[i]->bytes());
+      const auto& entries = pvd_[i]->entries();
+      out.put(static_cast<std::uint64_t>(entries.size()));
+      for (const auto& e : entries) {
+        out.put(e.time);
+        out.put(e.file);
+      }
+      forcings_[i].save_state(out);
+    }
+    out.put(last_recorded_);
   }
 
   bool empty() const { return forcings_.empty(); }
@@ -265,5 +318,16 @@ private:
   std::vector<std::unique_ptr<io::PvdCollection>> pvd_;
   long last_recorded_ = 0;
 };
+
+/// \brief Builds every `[[body]]` of the case on the host, as the run will (the STL read and
+/// checked, each forcing placed in the grid), and drops them: the run's body errors (an
+/// unreadable or open STL, a body outside the domain or at its boundary) raised before the
+/// driver writes anything. Needs Kokkos started.
+inline void check_case_bodies(const FlowCase& k) {
+  if (k.bodies.empty()) return;
+  const auto grid = k.make_grid<Kokkos::HostSpace>();
+  const CaseBodies<Kokkos::HostSpace> check(k, grid, "");
+  (void)check;
+}
 
 } // namespace crosswind::coupling
