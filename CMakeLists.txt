@@ -60,9 +60,28 @@ configure_file(cmake/crosswindKokkosFixup.cmake "${PROJECT_BINARY_DIR}/crosswind
 if(PROJECT_IS_TOP_LEVEL)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 endif()
-# Warnings for our own tests, examples and benchmarks only; never a global flag change.
-add_library(crosswind_warnings INTERFACE)
-target_compile_options(crosswind_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# Flags for our own tests, examples and benchmarks only (never exported to users of
+# crosswind::crosswind, never a global flag change): warnings, and the host CPU's full
+# instruction set. The kernels are compiled here, in these executables (the library is
+# header-only), so -march=native decides whether their loops run 2-wide (SSE2, the x86-64
+# baseline) or 8-wide (AVX-512); measured on this project's 2-core AMD EPYC at 128^3: the
+# convective term 2.5x, the viscous term 1.7x faster (docs/performance.md). A binary built
+# so runs only on CPUs with the build machine's instruction set; turn it off to build for
+# another machine. -ffp-contract=off: no fused multiply-adds, so that a native build rounds
+# as the baseline build does (with FMA, -0.5 + 100 * 0.005 is 1e-17, not 0).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native CROSSWIND_COMPILER_HAS_MARCH_NATIVE)
+set(crosswind_native_default OFF)
+if(PROJECT_IS_TOP_LEVEL AND CROSSWIND_COMPILER_HAS_MARCH_NATIVE AND NOT Kokkos_ENABLE_CUDA AND NOT Kokkos_ENABLE_HIP)
+  set(crosswind_native_default ON)
+endif()
+option(CROSSWIND_NATIVE_ARCH "Compile the project's tests, examples and benchmarks with -march=native"
+       ${crosswind_native_default})
+add_library(crosswind_build_flags INTERFACE)
+target_compile_options(crosswind_build_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(CROSSWIND_NATIVE_ARCH)
+  target_compile_options(crosswind_build_flags INTERFACE -march=native -ffp-contract=off)
+endif()
 
 if(CROSSWIND_BUILD_TESTS)
   enable_testing()  # before the examples and benchmarks, whose smoke tests it registers

@@ -189,7 +189,9 @@ void BM_VCycle(benchmark::State& state) {
 // The full LES step, pressure to 1e-6 relative, warm-started from the previous step's
 // increment (the solver's default), on the 3-D Taylor-Green vortex (u = sin x cos y cos z,
 // v = -cos x sin y cos z, w = 0, which becomes three-dimensional and nonlinear at once), at
-// CFL 0.3 after 10 untimed steps. range(1): 1 line smoother (the default), 0 point.
+// CFL 0.3 after 10 untimed steps. range(1): 2 the automatic smoother (the default: lines
+// where the grid is anisotropic, which this uniform cube is nowhere, so point everywhere),
+// 1 line, 0 point.
 // Counters: cells, ns_per_cell_step, bytes_per_cell (all memory the solver holds in Views /
 // cells: net Kokkos allocations during its construction, tracked with the Kokkos Tools
 // allocation callbacks), poisson_iterations per step. Scalar: the solver's field type (float
@@ -199,12 +201,15 @@ template <class Scheme, class Model, class Scalar = double>
 void BM_LesStep(benchmark::State& state) {
   using Solver = cw::flow::LesSolver<Scheme, Model, cw::flow::UniformInflow, Mem, Scalar>;
   const int n = static_cast<int>(state.range(0));
-  const bool line = state.range(1) != 0;
+  static const cw::poisson::Smoother smoothers[] = {cw::poisson::Smoother::point, cw::poisson::Smoother::line,
+                                                    cw::poisson::Smoother::automatic};
+  static const char* smoother_names[] = {"point", "line", "automatic"};
+  const int smoother = static_cast<int>(state.range(1));
   const auto grid = periodic_cube(n, Scheme::stencil_half_width);
   cw::flow::LesParams params;
   params.nu = 1.0e-3;
   params.poisson.relative_tolerance = 1.0e-6;
-  params.poisson.multigrid.smoother = line ? cw::poisson::Smoother::line : cw::poisson::Smoother::point;
+  params.poisson.multigrid.smoother = smoothers[smoother];
   std::int64_t bytes = 0;
   auto les = allocated_while(
       [&] { return std::make_unique<Solver>(grid, params, Scheme{}, Model{}); }, bytes);
@@ -218,7 +223,7 @@ void BM_LesStep(benchmark::State& state) {
   const double cells = static_cast<double>(grid.cell_count());
   const double steps = static_cast<double>(state.iterations());
   counters(state, cells, 0.0);
-  state.SetLabel(std::string(line ? "line" : "point") + (sizeof(Scalar) == 4 ? " float" : " double"));
+  state.SetLabel(std::string(smoother_names[smoother]) + (sizeof(Scalar) == 4 ? " float" : " double"));
   state.counters["cells"] = cells;
   state.counters["bytes_per_cell"] = static_cast<double>(bytes) / cells;
   state.counters["poisson_iterations"] = static_cast<double>(iterations) / steps;
@@ -244,8 +249,8 @@ BENCHMARK(BM_Divergence) CROSSWIND_SIZES;
 BENCHMARK(BM_GradientCorrection) CROSSWIND_SIZES;
 BENCHMARK(BM_SmootherSweep)->ArgsProduct({{32, 64, 128}, {1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VCycle)->ArgsProduct({{32, 64, 128}, {1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_LesStep, Central2, NoModel)->ArgsProduct({{32, 64, 128}, {1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_LesStep, Central2, NoModel, float)->ArgsProduct({{32, 64, 128}, {1}})->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_LesStep, Blended, Smagorinsky)->ArgsProduct({{32, 64, 128}, {1}})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_LesStep, Central2, NoModel)->ArgsProduct({{32, 64, 128}, {2, 1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_LesStep, Central2, NoModel, float)->ArgsProduct({{32, 64, 128}, {2, 1}})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_LesStep, Blended, Smagorinsky)->ArgsProduct({{32, 64, 128}, {2, 1}})->UseManualTime()->Unit(benchmark::kMillisecond);
 
 CROSSWIND_BENCHMARK_MAIN()

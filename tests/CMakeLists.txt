@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(crosswind_test_main STATIC support/test_main.cpp)
-target_link_libraries(crosswind_test_main PUBLIC crosswind::crosswind GTest::gtest crosswind_warnings)
+target_link_libraries(crosswind_test_main PUBLIC crosswind::crosswind GTest::gtest crosswind_build_flags)
 target_include_directories(crosswind_test_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
 target_compile_definitions(crosswind_test_main PUBLIC
   CROSSWIND_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

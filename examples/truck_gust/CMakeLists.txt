@@ -1,5 +1,5 @@
 add_executable(truck_gust main.cpp)
-target_link_libraries(truck_gust PRIVATE crosswind::crosswind crosswind_warnings)
+target_link_libraries(truck_gust PRIVATE crosswind::crosswind crosswind_build_flags)
 target_compile_definitions(truck_gust PRIVATE CROSSWIND_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 add_test(NAME smoke.truck_gust

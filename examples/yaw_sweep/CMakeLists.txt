@@ -1,7 +1,7 @@
 # yaw_sweep: steady yawed LES of the truck, Cs(beta), Cym(beta) fitted as eqs 13-14, and the
 # side-force distribution along the body for the strip-theory provider.
 add_executable(yaw_sweep main.cpp)
-target_link_libraries(yaw_sweep PRIVATE crosswind::crosswind crosswind_warnings)
+target_link_libraries(yaw_sweep PRIVATE crosswind::crosswind crosswind_build_flags)
 
 # The smoke preset (3 angles on the 32 x 16 x 16 grid), then its outputs checked and read back
 # by truck_gust's quasi-steady and strip variants (check_sweep.py says what and why).

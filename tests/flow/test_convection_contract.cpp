@@ -38,6 +38,7 @@ static_assert(!is_convection_scheme_v<int>);
 
 FaceStencil<double> stencil(double a, std::array<double, 4> q, std::array<double, 4> x, double xf) {
   FaceStencil<double> s{};
+  s.t = (xf - x[1]) / (x[2] - x[1]);
   s.a = a;
   for (int m = 0; m < 4; ++m) {
     s.q[m] = q[m];

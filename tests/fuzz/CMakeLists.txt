@@ -8,7 +8,7 @@ endif()
 
 function(crosswind_add_fuzzer name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE crosswind::crosswind crosswind_warnings)
+  target_link_libraries(${name} PRIVATE crosswind::crosswind crosswind_build_flags)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endfunction()

@@ -37,6 +37,32 @@ TEST(RectilinearGrid, GhostNodesContinueTheAxis) {
   EXPECT_NEAR(dxw(g - 2), dxw(g + 1), 1e-12);
 }
 
+TEST(RectilinearGrid, DerivedMetricsMatchTheirDefinitions) {
+  // The inverses and weights the kernels multiply by, against the widths and centres, on
+  // the stretched axis and across its ghosts (periodic and mirrored).
+  for (const bool periodic : {true, false}) {
+    const auto grid = box(periodic);
+    for (int d = 0; d < 3; ++d) {
+      auto to_host = [](const auto& v) { return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v); };
+      const auto w = to_host(grid.widths(d)), xc = to_host(grid.centres(d));
+      const auto iw = to_host(grid.inverse_widths(d)), is = to_host(grid.inverse_spacings(d)),
+                 nw = to_host(grid.node_weights(d));
+      ASSERT_EQ(iw.extent(0), w.extent(0));
+      ASSERT_EQ(is.extent(0), w.extent(0));
+      ASSERT_EQ(nw.extent(0), w.extent(0));
+      for (std::size_t s = 0; s < w.extent(0); ++s) {
+        EXPECT_NEAR(iw(s) * w(s), 1.0, 1e-15) << "axis " << d << ", index " << s;
+        if (s == 0) continue;
+        EXPECT_NEAR(is(s) * (xc(s) - xc(s - 1)), 1.0, 1e-15) << "axis " << d << ", index " << s;
+        // The linear-interpolation weight of centre s at node s.
+        const auto node = to_host(grid.nodes(d));
+        EXPECT_NEAR(nw(s), (node(s) - xc(s - 1)) / (xc(s) - xc(s - 1)), 1e-14) << "axis " << d << ", index " << s;
+        if (d > 0) EXPECT_NEAR(nw(s), 0.5, 1e-14);  // y and z are uniform
+      }
+    }
+  }
+}
+
 TEST(RectilinearGrid, StaggeredFieldsHaveTheirExtentsAndLabels) {
   const auto grid = box(true);
   const StaggeredFields<> f(grid);

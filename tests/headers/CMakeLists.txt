@@ -29,8 +29,8 @@ foreach(std IN ITEMS 17 20)
   # Standard C++ (-std=c++NN, not gnu++NN), so GNU extensions in a header are caught too.
   set_target_properties(${target} PROPERTIES CXX_STANDARD ${std} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
   target_link_libraries(${target} PRIVATE crosswind::crosswind)
-  if(TARGET crosswind_warnings)
-    target_link_libraries(${target} PRIVATE crosswind_warnings)
+  if(TARGET crosswind_build_flags)
+    target_link_libraries(${target} PRIVATE crosswind_build_flags)
   endif()
 endforeach()
 

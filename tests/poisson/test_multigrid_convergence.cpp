@@ -67,10 +67,12 @@ struct CycleFactors {
 // the residual far above round-off (without it, ten cycles at 0.05 would take the
 // residual to ~1e-13 of its start, where round-off in L x would spoil the ratios). On a
 // singular problem every correction z is made mean-free, as the PCG does.
-CycleFactors vcycle_factors(const Grid& grid, const PoissonBoundary& b, int cycles = 10, int cycle_index = 1) {
+CycleFactors vcycle_factors(const Grid& grid, const PoissonBoundary& b, int cycles = 10, int cycle_index = 1,
+                            poisson::Smoother smoother = poisson::Smoother::automatic) {
   const poisson::PoissonOperator<> op(grid, b);
   poisson::MultigridParams params;
   params.cycle_index = cycle_index;
+  params.smoother = smoother;
   const poisson::MultigridPreconditioner<> mg(grid, b, params);
   const Kokkos::DefaultExecutionSpace exec;
   const auto rhs = sample(grid, zero), x = sample(grid, noise), r = sample(grid, zero), z = sample(grid, zero);
@@ -95,9 +97,10 @@ CycleFactors vcycle_factors(const Grid& grid, const PoissonBoundary& b, int cycl
   return out;
 }
 
-void check_factor(const std::string& name, const Grid& grid, const PoissonBoundary& b, double limit, int cycles = 10) {
+void check_factor(const std::string& name, const Grid& grid, const PoissonBoundary& b, double limit, int cycles = 10,
+                  poisson::Smoother smoother = poisson::Smoother::automatic) {
   const auto start = std::chrono::steady_clock::now();
-  const CycleFactors f = vcycle_factors(grid, b, cycles);
+  const CycleFactors f = vcycle_factors(grid, b, cycles, 1, smoother);
   std::printf("[multigrid] %s: ratio per V-cycle", name.c_str());
   for (const double q : f.ratios) std::printf(" %.4f", q);
   std::printf("; geometric mean of cycles 3-10 %.4f (limit %.2f, %.2f s)\n", f.mean_3_10, limit, seconds_since(start));
@@ -144,12 +147,22 @@ Grid truck_cube(int n) { return truck_grid(n, n, n); }
 
 } // namespace
 
+// The line smoother (zebra lines along all three axes) on the uniform cube.
 TEST(MultigridConvergence, VCycleFactorUniformOutlet) {
-  check_factor("uniform 64^3, Neumann + Dirichlet outlet", uniform_grid(64), walls(true), 0.15);
+  check_factor("line smoother, uniform 64^3, Neumann + Dirichlet outlet", uniform_grid(64), walls(true), 0.15, 10,
+               poisson::Smoother::line);
 }
 
 TEST(MultigridConvergence, VCycleFactorUniformAllNeumann) {
-  check_factor("uniform 64^3, all Neumann", uniform_grid(64), walls(false), 0.15);
+  check_factor("line smoother, uniform 64^3, all Neumann", uniform_grid(64), walls(false), 0.15, 10,
+               poisson::Smoother::line);
+}
+
+// The default smoother on the uniform cube is red-black point Gauss-Seidel on every level
+// (no anisotropy): a cheaper cycle with a weaker factor, held to the point smoother's
+// limit of test_poisson_verification.cpp.
+TEST(MultigridConvergence, VCycleFactorUniformAutomatic) {
+  check_factor("automatic smoother, uniform 64^3, Neumann + Dirichlet outlet", uniform_grid(64), walls(true), 0.2);
 }
 
 TEST(MultigridConvergence, VCycleFactorTruckGridOutlet) {

@@ -139,6 +139,43 @@ TEST(PoissonMultigrid, SemiCoarsensTheFineAxesFirst) {
   EXPECT_EQ(mg_cube.level_cells(1), (std::array<int, 3>{4, 4, 4}));
 }
 
+TEST(PoissonMultigrid, AutomaticSmootherSolvesLinesAlongTheStronglyCoupledAxes) {
+  // The grid of the test above: dz = dx / 8, so z is coupled 64 times more strongly than x
+  // and y, 16 and 4 times on the next two levels (z halved alone), as strongly on the
+  // fourth; then z is one cell between two walls (no coupling) and x, y are alike.
+  const Grid grid({grid::Axis::uniform(0, 8, 16), grid::Axis::uniform(0, 8, 16), grid::Axis::uniform(0, 1, 16)}, 1,
+                  {true, true, false});
+  const poisson::MultigridPreconditioner<> mg(grid, PoissonBoundary::for_grid(grid));
+  ASSERT_EQ(mg.levels(), 7);
+  for (int l = 0; l < mg.levels(); ++l) {
+    const std::array<bool, 3> expected{false, false, l < 3};
+    EXPECT_EQ(mg.level_line_axes(l), expected) << "level " << l;
+  }
+  // The rule itself: d is a line axis when its largest coupling exceeds the ratio times the
+  // smallest of another axis that has coupling.
+  using poisson::line_axes;
+  EXPECT_EQ(line_axes({1, 1, 1}, {1, 1, 1}, 2.25), (std::array<bool, 3>{false, false, false}));
+  EXPECT_EQ(line_axes({2.2, 1, 1}, {2.2, 1, 1}, 2.25), (std::array<bool, 3>{false, false, false}));
+  EXPECT_EQ(line_axes({2.3, 1, 1}, {2.3, 1, 1}, 2.25), (std::array<bool, 3>{true, false, false}));
+  // Stretched along x alone (widths from h to 4h, the x coupling down to 1/16): where the
+  // x cells are long, y and z are the strongly coupled axes, and x nowhere is.
+  EXPECT_EQ(line_axes({1, 1, 1}, {1.0 / 16, 1, 1}, 2.25), (std::array<bool, 3>{false, true, true}));
+  // Clustered along x (widths from h/4 to h): x is the strong axis where its cells are short.
+  EXPECT_EQ(line_axes({16, 1, 1}, {1, 1, 1}, 2.25), (std::array<bool, 3>{true, false, false}));
+  // z without coupling is compared against nothing, and compares nothing.
+  EXPECT_EQ(line_axes({1, 1, 0}, {1, 1, 0}, 2.25), (std::array<bool, 3>{false, false, false}));
+  // Line and point smoothers ignore the rule.
+  poisson::MultigridParams line, point;
+  line.smoother = poisson::Smoother::line;
+  point.smoother = poisson::Smoother::point;
+  const poisson::MultigridPreconditioner<> all(grid, PoissonBoundary::for_grid(grid), line);
+  const poisson::MultigridPreconditioner<> none(grid, PoissonBoundary::for_grid(grid), point);
+  for (int l = 0; l < mg.levels(); ++l) {
+    EXPECT_EQ(all.level_line_axes(l), (std::array<bool, 3>{true, true, true})) << "level " << l;
+    EXPECT_EQ(none.level_line_axes(l), (std::array<bool, 3>{false, false, false})) << "level " << l;
+  }
+}
+
 TEST(PoissonConjugateGradient, ZeroRhsGivesZeroAtOnce) {
   const Grid grid = stretched_grid(true, false, false);
   const poisson::ConjugateGradient<> cg(grid, mixed_boundary());

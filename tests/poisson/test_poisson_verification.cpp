@@ -140,17 +140,43 @@ TEST(PoissonMultigrid, VCycleReductionOnAUniformBox) {
                   {false, true, false});
   PoissonBoundary b = PoissonBoundary::for_grid(grid);
   b.hi[0] = BoundaryKind::dirichlet;
+  poisson::MultigridParams params;
+  params.smoother = poisson::Smoother::line;
+  const auto start = std::chrono::steady_clock::now();
+  const auto ratios = vcycle_ratios(grid, b, 6, params);
+  report_ratios("line smoother, uniform 64^3", ratios, seconds_since(start), 0.15);
+}
+
+TEST(PoissonMultigrid, AutomaticSmootherOnAUniformBoxIsThePointSmoother) {
+  // The default smoother finds no anisotropy on a uniform grid and smooths every level with
+  // red-black point Gauss-Seidel: the same cycle as Smoother::point, so the same factors,
+  // under the point smoother's limit (measured 0.036 ... 0.155 over six cycles).
+  const Grid grid({grid::Axis::uniform(0, 1, 64), grid::Axis::uniform(0, 1, 64), grid::Axis::uniform(0, 1, 64)}, 1,
+                  {false, true, false});
+  PoissonBoundary b = PoissonBoundary::for_grid(grid);
+  b.hi[0] = BoundaryKind::dirichlet;
+  const poisson::MultigridPreconditioner<> automatic(grid, b);
+  for (int l = 0; l < automatic.levels(); ++l) {
+    const auto line = automatic.level_line_axes(l);
+    EXPECT_FALSE(line[0] || line[1] || line[2]) << "level " << l;
+  }
+  poisson::MultigridParams point;
+  point.smoother = poisson::Smoother::point;
   const auto start = std::chrono::steady_clock::now();
   const auto ratios = vcycle_ratios(grid, b, 6);
-  report_ratios("uniform 64^3", ratios, seconds_since(start), 0.15);
+  const auto point_ratios = vcycle_ratios(grid, b, 6, point);
+  for (std::size_t c = 0; c < ratios.size(); ++c) EXPECT_EQ(ratios[c], point_ratios[c]) << "cycle " << c + 1;
+  report_ratios("automatic smoother, uniform 64^3", ratios, seconds_since(start), 0.2);
 }
 
 TEST(PoissonMultigrid, VCycleReductionOnAPeriodicBox) {
   const Grid grid({grid::Axis::uniform(0, 1, 32), grid::Axis::uniform(0, 1, 32), grid::Axis::uniform(0, 1, 32)}, 1,
                   {true, true, true});
+  poisson::MultigridParams params;
+  params.smoother = poisson::Smoother::line;
   const auto start = std::chrono::steady_clock::now();
-  const auto ratios = vcycle_ratios(grid, PoissonBoundary::for_grid(grid), 6);
-  report_ratios("periodic uniform 32^3", ratios, seconds_since(start), 0.15);
+  const auto ratios = vcycle_ratios(grid, PoissonBoundary::for_grid(grid), 6, params);
+  report_ratios("line smoother, periodic uniform 32^3", ratios, seconds_since(start), 0.15);
 }
 
 TEST(PoissonMultigrid, PointSmootherOnAPeriodicBox) {
@@ -171,6 +197,11 @@ TEST(PoissonMultigrid, VCycleReductionOnATruckGrid) {
   std::printf("[poisson] truck grid 64x32x32: growth x %.3f, y %.3f, z %.3f; max cell aspect ratio %.1f\n",
               grid.axis(0).max_growth(), grid.axis(1).max_growth(), grid.axis(2).max_growth(), aspect);
   EXPECT_GE(aspect, 8.0);
+  // The default smoother: every axis is clustered, so on the finest level each one is
+  // somewhere the strongly coupled one and gets line solves.
+  const poisson::MultigridPreconditioner<> automatic(grid, truck_boundary());
+  const auto line = automatic.level_line_axes(0);
+  EXPECT_TRUE(line[0] && line[1] && line[2]);
   const auto start = std::chrono::steady_clock::now();
   const auto ratios = vcycle_ratios(grid, truck_boundary(), 6);
   report_ratios("truck 64x32x32", ratios, seconds_since(start), 0.3);

@@ -115,7 +115,7 @@ struct FlowCase {
   double steady_check_interval = 1.0;  ///< simulated time between steady-state checks [s]
   // [poisson]
   poisson::SolverParams poisson{};
-  std::string smoother_name = "line";
+  std::string smoother_name = "automatic";
   // [output]
   int history_interval = 1;     ///< steps between history rows
   double vtk_interval = 0.0;    ///< simulated time between snapshots [s]; 0: none
@@ -254,7 +254,7 @@ inline std::vector<FlowField> flow_fields(FlowCase& k) {
       {"time.steady_check_interval", &k.steady_check_interval, "simulated time between steady-state checks [s]"},
       {"poisson.relative_tolerance", &k.poisson.relative_tolerance, "of the pressure solve's residual"},
       {"poisson.max_iterations", &k.poisson.max_iterations, "CG iterations per solve"},
-      {"poisson.smoother", &k.smoother_name, "multigrid smoother: \"line\" | \"point\""},
+      {"poisson.smoother", &k.smoother_name, "multigrid smoother: \"automatic\" | \"line\" | \"point\""},
       {"output.history_interval", &k.history_interval, "steps between rows of history.csv"},
       {"output.vtk_interval", &k.vtk_interval, "simulated time between VTK snapshots [s]; 0: none"},
       {"output.vtk_precision", &k.vtk_precision_name, "\"float64\" | \"float32\""},
@@ -558,8 +558,11 @@ inline FlowCase read_flow_case(const io::CaseConfig& c) {
   k.sgs = static_cast<SgsKind>(choose("scheme.sgs", k.sgs_name, {"none", "smagorinsky", "smagorinsky_van_driest", "wale"}));
   k.inflow_kind = static_cast<InflowKind>(choose("inflow.kind", k.inflow_name, {"uniform", "taylor_green"}));
   k.initial = static_cast<InitialKind>(choose("initial.kind", k.initial_name, {"zero", "uniform", "taylor_green"}));
-  k.poisson.multigrid.smoother =
-      choose("poisson.smoother", k.smoother_name, {"point", "line"}) == 0 ? poisson::Smoother::point : poisson::Smoother::line;
+  {
+    static const poisson::Smoother smoothers[] = {poisson::Smoother::automatic, poisson::Smoother::line,
+                                                  poisson::Smoother::point};
+    k.poisson.multigrid.smoother = smoothers[choose("poisson.smoother", k.smoother_name, {"automatic", "line", "point"})];
+  }
 
   detail::validate_grid(k);
   detail::validate_boundary(k);

@@ -50,27 +50,35 @@ struct ConvectiveTermKernel {
   Scheme scheme;
   FieldView vel0, vel1, vel2;  // u, v, w
   FieldView out;               // C_c
-  MetricView nodes0, nodes1, nodes2, centres0, centres1, centres2, widths0, widths1, widths2;
+  MetricView nodes0, nodes1, nodes2, centres0, centres1, centres2;
+  MetricView inverse_widths0, inverse_widths1, inverse_widths2, inverse_spacings0, inverse_spacings1, inverse_spacings2;
+  MetricView node_weights0, node_weights1, node_weights2;
   int g;
 
-  KOKKOS_INLINE_FUNCTION const FieldView& vel(int d) const { return d == 0 ? vel0 : (d == 1 ? vel1 : vel2); }
-  KOKKOS_INLINE_FUNCTION const MetricView& nodes(int d) const { return d == 0 ? nodes0 : (d == 1 ? nodes1 : nodes2); }
-  KOKKOS_INLINE_FUNCTION const MetricView& centres(int d) const {
+  KOKKOS_FORCEINLINE_FUNCTION const FieldView& vel(int d) const { return d == 0 ? vel0 : (d == 1 ? vel1 : vel2); }
+  KOKKOS_FORCEINLINE_FUNCTION const MetricView& nodes(int d) const { return d == 0 ? nodes0 : (d == 1 ? nodes1 : nodes2); }
+  KOKKOS_FORCEINLINE_FUNCTION const MetricView& centres(int d) const {
     return d == 0 ? centres0 : (d == 1 ? centres1 : centres2);
   }
-  KOKKOS_INLINE_FUNCTION const MetricView& widths(int d) const {
-    return d == 0 ? widths0 : (d == 1 ? widths1 : widths2);
+  KOKKOS_FORCEINLINE_FUNCTION const MetricView& inverse_widths(int d) const {
+    return d == 0 ? inverse_widths0 : (d == 1 ? inverse_widths1 : inverse_widths2);
+  }
+  KOKKOS_FORCEINLINE_FUNCTION const MetricView& inverse_spacings(int d) const {
+    return d == 0 ? inverse_spacings0 : (d == 1 ? inverse_spacings1 : inverse_spacings2);
+  }
+  KOKKOS_FORCEINLINE_FUNCTION const MetricView& node_weights(int d) const {
+    return d == 0 ? node_weights0 : (d == 1 ? node_weights1 : node_weights2);
   }
 
   // Value of velocity component `comp` at index I with I[D] shifted by m.
-  KOKKOS_INLINE_FUNCTION static scalar at(const FieldView& f, const int* I, int D, int m) {
+  KOKKOS_FORCEINLINE_FUNCTION static scalar at(const FieldView& f, const int* I, int D, int m) {
     return f(I[0] + (D == 0 ? m : 0), I[1] + (D == 1 ? m : 0), I[2] + (D == 2 ? m : 0));
   }
 
   // Flux (A q) through the control volume's upper face along D, for the point with array
   // index I of component C.
   template <int D>
-  KOKKOS_INLINE_FUNCTION scalar upper_flux(const int* I) const {
+  KOKKOS_FORCEINLINE_FUNCTION scalar upper_flux(const int* I) const {
     const FieldView& q = vel(C);
     const int s = I[D];
     convection::FaceStencil<scalar> st;
@@ -93,16 +101,19 @@ struct ConvectiveTermKernel {
     }
     if constexpr (D == C) {
       st.xf = centres(D)(s);
+      st.t = scalar(0.5);  // the centre is midway between the two nodes
       st.a = scalar(0.5) * (st.q[1] + st.q[2]);
     } else {
       st.xf = nodes(D)(s + 1);
-      // u_D on the D-face s+1, in the two cells I[C]−1 and I[C] along C, width-weighted.
+      st.t = static_cast<scalar>(node_weights(D)(s + 1));
+      // u_D on the D-face s+1, in the two cells I[C]−1 and I[C] along C, width-weighted:
+      // (w_l a_l + w_r a_r) / (w_l + w_r), the share of the lower cell precomputed.
       int J[3] = {I[0], I[1], I[2]};
       J[D] = s + 1;
       const FieldView& a = vel(D);
-      const scalar wl = widths(C)(I[C] - 1), wr = widths(C)(I[C]);
+      const scalar lower = static_cast<scalar>(node_weights(C)(I[C]));
       const scalar al = at(a, J, C, -1), ar = at(a, J, C, 0);
-      st.a = (wl * al + wr * ar) / (wl + wr);
+      st.a = lower * al + (scalar(1) - lower) * ar;
     }
     for (int e = 0; e < 3; ++e) {
       if (e == D)
@@ -116,14 +127,15 @@ struct ConvectiveTermKernel {
   }
 
   template <int D>
-  KOKKOS_INLINE_FUNCTION scalar divergence_part(const int* I) const {
+  KOKKOS_FORCEINLINE_FUNCTION scalar divergence_part(const int* I) const {
     int L[3] = {I[0], I[1], I[2]};
     L[D] -= 1;
-    const scalar length = D == C ? centres(D)(I[D]) - centres(D)(I[D] - 1) : widths(D)(I[D]);
-    return (upper_flux<D>(I) - upper_flux<D>(L)) / length;
+    const scalar inverse_length =
+        static_cast<scalar>(D == C ? inverse_spacings(D)(I[D]) : inverse_widths(D)(I[D]));
+    return (upper_flux<D>(I) - upper_flux<D>(L)) * inverse_length;
   }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, const int j, const int k) const {
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(const int i, const int j, const int k) const {
     const int I[3] = {i + g, j + g, k + g};
     out(I[0], I[1], I[2]) = divergence_part<0>(I) + divergence_part<1>(I) + divergence_part<2>(I);
   }
@@ -141,8 +153,10 @@ void launch_convective_term(const Exec& exec, const grid::RectilinearGrid<Memory
                       "convective_term: output for component {} has extent {} along axis {}, expected {}", C,
                       out.extent(d), d, n[d] + 2 * g);
   ConvectiveTermKernel<C, Scheme, FieldView, metric> kernel{
-      scheme,          u, v, w, out, grid.nodes(0), grid.nodes(1), grid.nodes(2), grid.centres(0), grid.centres(1),
-      grid.centres(2), grid.widths(0), grid.widths(1), grid.widths(2), g};
+      scheme, u, v, w, out, grid.nodes(0), grid.nodes(1), grid.nodes(2), grid.centres(0), grid.centres(1),
+      grid.centres(2), grid.inverse_widths(0), grid.inverse_widths(1), grid.inverse_widths(2),
+      grid.inverse_spacings(0), grid.inverse_spacings(1), grid.inverse_spacings(2), grid.node_weights(0),
+      grid.node_weights(1), grid.node_weights(2), g};
   static const char* labels[3] = {"crosswind::flow::convective_term_u", "crosswind::flow::convective_term_v",
                                   "crosswind::flow::convective_term_w"};
   crosswind::detail::for_each_cell(labels[C], exec, crosswind::detail::CellBox{{0, 0, 0}, {n[0], n[1], n[2]}}, kernel);

@@ -43,37 +43,39 @@ struct ViscousTermKernel {
 
   scalar nu;
   FieldView vel0, vel1, vel2, nu_t, out;
-  MetricView centres0, centres1, centres2, widths0, widths1, widths2;
+  // The grid's inverse widths and centre spacings: the kernel multiplies, never divides.
+  MetricView inverse_widths0, inverse_widths1, inverse_widths2, inverse_spacings0, inverse_spacings1, inverse_spacings2;
   int g;
 
-  KOKKOS_INLINE_FUNCTION const FieldView& vel(int d) const { return d == 0 ? vel0 : (d == 1 ? vel1 : vel2); }
-  KOKKOS_INLINE_FUNCTION const MetricView& centres(int d) const {
-    return d == 0 ? centres0 : (d == 1 ? centres1 : centres2);
+  KOKKOS_FORCEINLINE_FUNCTION const FieldView& vel(int d) const { return d == 0 ? vel0 : (d == 1 ? vel1 : vel2); }
+  KOKKOS_FORCEINLINE_FUNCTION scalar inverse_width(int d, int s) const {
+    return static_cast<scalar>(d == 0 ? inverse_widths0(s) : (d == 1 ? inverse_widths1(s) : inverse_widths2(s)));
   }
-  KOKKOS_INLINE_FUNCTION const MetricView& widths(int d) const {
-    return d == 0 ? widths0 : (d == 1 ? widths1 : widths2);
+  // 1 / (x^c_s − x^c_{s−1}) along axis d.
+  KOKKOS_FORCEINLINE_FUNCTION scalar inverse_spacing(int d, int s) const {
+    return static_cast<scalar>(d == 0 ? inverse_spacings0(s) : (d == 1 ? inverse_spacings1(s) : inverse_spacings2(s)));
   }
   // f at I shifted by m along axis a and by n along axis b.
-  KOKKOS_INLINE_FUNCTION static scalar at(const FieldView& f, const int* I, int a, int m, int b = 0, int n = 0) {
+  KOKKOS_FORCEINLINE_FUNCTION static scalar at(const FieldView& f, const int* I, int a, int m, int b = 0, int n = 0) {
     return f(I[0] + (a == 0 ? m : 0) + (b == 0 ? n : 0), I[1] + (a == 1 ? m : 0) + (b == 1 ? n : 0),
              I[2] + (a == 2 ? m : 0) + (b == 2 ? n : 0));
   }
 
   // τ_cD on the control volume's upper face along D, for the point with array index I.
   template <int D>
-  KOKKOS_INLINE_FUNCTION scalar upper_stress(const int* I) const {
+  KOKKOS_FORCEINLINE_FUNCTION scalar upper_stress(const int* I) const {
     const FieldView& q = vel(C);
     if constexpr (D == C) {
       // Cell I[C] (between faces I[C] and I[C]+1).
       const scalar nc = nu + nu_t(I[0], I[1], I[2]);
-      return scalar(2) * nc * (at(q, I, C, 1) - q(I[0], I[1], I[2])) / widths(C)(I[C]);
+      return scalar(2) * nc * (at(q, I, C, 1) - q(I[0], I[1], I[2])) * inverse_width(C, I[C]);
     } else {
       // Edge: node I[C] along C, node I[D]+1 along D.
       const int s = I[D];
-      const scalar dqc = (at(q, I, D, 1) - q(I[0], I[1], I[2])) / (centres(D)(s + 1) - centres(D)(s));
+      const scalar dqc = (at(q, I, D, 1) - q(I[0], I[1], I[2])) * inverse_spacing(D, s + 1);
       const FieldView& a = vel(D);
       // u_D on D-face s+1 (array index s+1 along D), cells I[C]−1 and I[C] along C.
-      const scalar dad = (at(a, I, D, 1) - at(a, I, D, 1, C, -1)) / (centres(C)(I[C]) - centres(C)(I[C] - 1));
+      const scalar dad = (at(a, I, D, 1) - at(a, I, D, 1, C, -1)) * inverse_spacing(C, I[C]);
       const scalar ne = nu + scalar(0.25) * (nu_t(I[0], I[1], I[2]) + at(nu_t, I, C, -1) + at(nu_t, I, D, 1) +
                                              at(nu_t, I, C, -1, D, 1));
       return ne * (dqc + dad);
@@ -81,14 +83,14 @@ struct ViscousTermKernel {
   }
 
   template <int D>
-  KOKKOS_INLINE_FUNCTION scalar divergence_part(const int* I) const {
+  KOKKOS_FORCEINLINE_FUNCTION scalar divergence_part(const int* I) const {
     int L[3] = {I[0], I[1], I[2]};
     L[D] -= 1;
-    const scalar length = D == C ? centres(D)(I[D]) - centres(D)(I[D] - 1) : widths(D)(I[D]);
-    return (upper_stress<D>(I) - upper_stress<D>(L)) / length;
+    const scalar inverse_length = D == C ? inverse_spacing(D, I[D]) : inverse_width(D, I[D]);
+    return (upper_stress<D>(I) - upper_stress<D>(L)) * inverse_length;
   }
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, const int j, const int k) const {
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(const int i, const int j, const int k) const {
     const int I[3] = {i + g, j + g, k + g};
     out(I[0], I[1], I[2]) = divergence_part<0>(I) + divergence_part<1>(I) + divergence_part<2>(I);
   }
@@ -111,8 +113,8 @@ void launch_viscous_term(const Exec& exec, const grid::RectilinearGrid<MemorySpa
   }
   using scalar = typename FieldView::non_const_value_type;
   ViscousTermKernel<C, FieldView, metric> kernel{
-      static_cast<scalar>(nu), u, v, w, nu_t, out, grid.centres(0), grid.centres(1), grid.centres(2), grid.widths(0), grid.widths(1),
-      grid.widths(2), g};
+      static_cast<scalar>(nu), u, v, w, nu_t, out, grid.inverse_widths(0), grid.inverse_widths(1),
+      grid.inverse_widths(2), grid.inverse_spacings(0), grid.inverse_spacings(1), grid.inverse_spacings(2), g};
   static const char* labels[3] = {"crosswind::flow::viscous_term_u", "crosswind::flow::viscous_term_v",
                                   "crosswind::flow::viscous_term_w"};
   crosswind::detail::for_each_cell(labels[C], exec, crosswind::detail::CellBox{{0, 0, 0}, {n[0], n[1], n[2]}}, kernel);

@@ -54,6 +54,17 @@ public:
   const metric_view& centres(int d) const { return centres_[d]; }
   /// Cell widths along axis d, ghosts included.
   const metric_view& widths(int d) const { return widths_[d]; }
+  /// 1 / widths(d)(s): so that kernels multiply instead of dividing (a division costs
+  /// several multiplications' time even when vectorised).
+  const metric_view& inverse_widths(int d) const { return inverse_widths_[d]; }
+  /// 1 / (centres(d)(s) − centres(d)(s − 1)), the inverse distance of the two centres on
+  /// either side of node s (index s >= 1; index 0 holds 0, which no stencil reads).
+  const metric_view& inverse_spacings(int d) const { return inverse_spacings_[d]; }
+  /// w_{s−1} / (w_{s−1} + w_s), w the cell widths: at node s, the linear-interpolation
+  /// weight of centre s (and 1 − it that of centre s − 1), or equally the share of the
+  /// lower cell s − 1 in a width-weighted mean of the two cells (index s >= 1; index 0
+  /// holds 0.5).
+  const metric_view& node_weights(int d) const { return node_weights_[d]; }
 
 private:
   void build_metrics(int d, const char* name) {
@@ -83,12 +94,27 @@ private:
     Kokkos::deep_copy(nodes_[d], host_nodes);
     Kokkos::deep_copy(centres_[d], host_centres);
     Kokkos::deep_copy(widths_[d], host_widths);
+    auto host_inverse_widths = Kokkos::View<double*, Kokkos::HostSpace>("crosswind::grid::inverse_widths_host", n + 2 * g);
+    auto host_inverse_spacings =
+        Kokkos::View<double*, Kokkos::HostSpace>("crosswind::grid::inverse_spacings_host", n + 2 * g);
+    auto host_node_weights = Kokkos::View<double*, Kokkos::HostSpace>("crosswind::grid::node_weights_host", n + 2 * g);
+    for (int i = 0; i < n + 2 * g; ++i) {
+      host_inverse_widths(i) = 1.0 / host_widths(i);
+      host_inverse_spacings(i) = i > 0 ? 1.0 / (host_centres(i) - host_centres(i - 1)) : 0.0;
+      host_node_weights(i) = i > 0 ? host_widths(i - 1) / (host_widths(i - 1) + host_widths(i)) : 0.5;
+    }
+    inverse_widths_[d] = metric_view("crosswind::grid::inverse_widths_" + axis, n + 2 * g);
+    inverse_spacings_[d] = metric_view("crosswind::grid::inverse_spacings_" + axis, n + 2 * g);
+    node_weights_[d] = metric_view("crosswind::grid::node_weights_" + axis, n + 2 * g);
+    Kokkos::deep_copy(inverse_widths_[d], host_inverse_widths);
+    Kokkos::deep_copy(inverse_spacings_[d], host_inverse_spacings);
+    Kokkos::deep_copy(node_weights_[d], host_node_weights);
   }
 
   std::array<Axis, 3> axes_;
   int ghosts_;
   std::array<bool, 3> periodic_;
-  std::array<metric_view, 3> nodes_, centres_, widths_;
+  std::array<metric_view, 3> nodes_, centres_, widths_, inverse_widths_, inverse_spacings_, node_weights_;
 };
 
 } // namespace crosswind::grid

@@ -5,12 +5,16 @@
 ///
 /// One V-cycle z = V r, from z = 0 on every level l (l = 0 the given grid):
 ///  1. pre-smoothing: `pre_sweeps` Gauss-Seidel sweeps on L_l z_l = b_l. The default
-///     smoother is zebra line Gauss-Seidel: along x, then y, then z, the lines of one colour
-///     (the parity of their two other indices) are solved exactly by the Thomas algorithm,
-///     then those of the other colour; one sweep is all three directions. Line solves keep
-///     the smoother effective where stretching makes the cells locally anisotropic (a point
-///     smoother only damps errors along the axis with the smallest cells). `Smoother::point`
-///     selects red-black point Gauss-Seidel (a cell is red when i + j + k is even);
+///     smoother (`Smoother::automatic`) chooses per level: zebra line Gauss-Seidel along the
+///     axes whose coupling somewhere exceeds `line_coupling_ratio` (default 2.25) times
+///     another axis's (below), red-black point Gauss-Seidel where no axis does.
+///     `Smoother::line` is zebra line Gauss-Seidel along all three: along x, then y, then z,
+///     the lines of one colour (the parity of their two other indices) are solved exactly by
+///     the Thomas algorithm, then those of the other colour; one sweep is all the line
+///     directions. Line solves keep the smoother effective where stretching makes the cells
+///     locally anisotropic (a point smoother only damps errors along the axis with the
+///     smallest cells). `Smoother::point` is red-black point Gauss-Seidel on every level (a
+///     cell is red when i + j + k is even);
 ///  2. residual r_l = b_l - L_l z_l, restricted by the volume-weighted average of the
 ///     children: b_{l+1,I} = sum_{f in I} V_f r_{l,f} / V_I (so sum V b is kept, and a
 ///     singular problem stays consistent on every level);
@@ -74,13 +78,35 @@ namespace crosswind::poisson {
 
 /// Smoother of the V-cycle.
 enum class Smoother {
-  point,  ///< red-black point Gauss-Seidel
-  line,   ///< zebra line Gauss-Seidel along x, then y, then z (one sweep = all three)
+  point,      ///< red-black point Gauss-Seidel
+  line,       ///< zebra line Gauss-Seidel along x, then y, then z (one sweep = all three)
+  automatic,  ///< per level: lines along the strongly coupled axes, point where there are none
 };
+
+/// Line directions of the automatic smoother on a level. The coupling of a cell along axis
+/// d is the larger of its two face coefficients along d (the larger, so that a boundary
+/// face's zero does not count as weak coupling); on a rectilinear grid the extreme ratio of
+/// two axes' couplings over all cells is (max over the axis d) / (min over the axis e), as
+/// the indices are independent. Axis d gets line solves when that ratio exceeds `ratio`
+/// for one of the two other axes e: somewhere the cells are so much shorter along d that
+/// a point smoother would leave the error smooth across d and rough along d undamped.
+/// An axis without coupling (one cell between two walls) is no reference. Rationale for
+/// 2.25 (the default): it is the square of the semicoarsening ratio 1.5, the widths ratio
+/// at which the coarsening starts treating two axes as different (the coupling goes as 1/h²).
+/// max_coupling[d], min_coupling[d]: over the cells of the axis (no units; any common scale).
+inline std::array<bool, 3> line_axes(const std::array<double, 3>& max_coupling, const std::array<double, 3>& min_coupling,
+                                     double ratio) {
+  std::array<bool, 3> line{};
+  for (int d = 0; d < 3; ++d)
+    for (int e = 0; e < 3; ++e)
+      if (e != d && min_coupling[e] > 0.0 && max_coupling[d] > ratio * min_coupling[e]) line[d] = true;
+  return line;
+}
 
 /// Parameters of the V-cycle (no units).
 struct MultigridParams {
-  Smoother smoother = Smoother::line;  ///< line: robust on stretched, high-aspect-ratio grids
+  Smoother smoother = Smoother::automatic;  ///< lines where the cells are anisotropic, point elsewhere
+  double line_coupling_ratio = 2.25;        ///< automatic: lines along d where d's coupling > this x another's (>= 1)
   int pre_sweeps = 2;                 ///< smoothing sweeps before restriction (>= 0)
   int post_sweeps = 2;                ///< sweeps after prolongation (>= 0)
   int coarsest_sweeps = 0;            ///< sweeps on the coarsest level; 0: 2 n_max^2 within [20, 2000]
@@ -116,6 +142,8 @@ public:
     CROSSWIND_REQUIRE(params.max_levels >= 1, "multigrid: max_levels must be >= 1, got {}", params.max_levels);
     CROSSWIND_REQUIRE(params.semicoarsening_ratio >= 1.0, "multigrid: semicoarsening_ratio must be >= 1, got {}",
                       params.semicoarsening_ratio);
+    CROSSWIND_REQUIRE(params.line_coupling_ratio >= 1.0, "multigrid: line_coupling_ratio must be >= 1, got {}",
+                      params.line_coupling_ratio);
     levels_.push_back(std::make_unique<Level>(grid, boundary, 0, false));
     while (static_cast<int>(levels_.size()) < params.max_levels) {
       Level& fine = *levels_.back();
@@ -134,6 +162,7 @@ public:
       build_transfer(fine, *levels_.back(), halve, boundary);
     }
     if (levels_.size() == 1) levels_[0]->b = grid::make_field<grid::Cell, Scalar>(grid, "poisson::mg_b_0");
+    for (auto& level : levels_) level->line = choose_line_axes(level->op);
     int n_max = 1;
     for (int d = 0; d < 3; ++d) n_max = std::max(n_max, levels_.back()->grid.cells(d));
     coarsest_sweeps_ = params.coarsest_sweeps > 0 ? params.coarsest_sweeps : std::clamp(2 * n_max * n_max, 20, 2000);
@@ -149,6 +178,8 @@ public:
   /// The operator of level l (l = 0: the given grid's).
   const operator_type& level_operator(int l) const { return levels_[static_cast<std::size_t>(l)]->op; }
   int coarsest_sweeps() const { return coarsest_sweeps_; }
+  /// The axes along which level l's smoother solves lines (none: red-black point Gauss-Seidel).
+  std::array<bool, 3> level_line_axes(int l) const { return levels_[static_cast<std::size_t>(l)]->line; }
 
   /// z = V r: one V-cycle from z = 0 (z's interior and periodic ghosts are written).
   template <class Exec>
@@ -170,12 +201,13 @@ public:
       return;
     }
     for (int s = 0; s < sweeps; ++s) {
-      if (params_.smoother == Smoother::point) {
+      if (!lv.line[0] && !lv.line[1] && !lv.line[2]) {
         half_sweep(exec, lv, b, x, reverse ? 1 : 0);
         half_sweep(exec, lv, b, x, reverse ? 0 : 1);
       } else {
         for (int a = 0; a < 3; ++a) {
           const int d = reverse ? 2 - a : a;
+          if (!lv.line[d]) continue;
           line_sweep(exec, lv, b, x, d, reverse ? 1 : 0);
           line_sweep(exec, lv, b, x, d, reverse ? 0 : 1);
         }
@@ -198,6 +230,7 @@ private:
     index_view own[3], nb[3];
     weight_view w_own[3], w_nb[3];
     bool halved[3]{};
+    std::array<bool, 3> line{};  // the smoother's line directions on this level
 
     Level(const grid_type& g, const PoissonBoundary& boundary, int index, bool repeat)
         : grid(g),
@@ -212,6 +245,23 @@ private:
           e(index == 0 || !repeat ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_e_" + std::to_string(index))),
           s(index == 0 || !repeat ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_s_" + std::to_string(index))) {}
   };
+
+  std::array<bool, 3> choose_line_axes(const operator_type& op) const {
+    if (params_.smoother == Smoother::point) return {false, false, false};
+    if (params_.smoother == Smoother::line) return {true, true, true};
+    std::array<double, 3> max_c{}, min_c{};
+    const auto& st = op.stencil();
+    for (int d = 0; d < 3; ++d) {
+      const auto lo = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), st.lo[d]);
+      const auto hi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), st.hi[d]);
+      for (int s = st.g; s < st.g + st.n[d]; ++s) {
+        const double c = std::max(static_cast<double>(lo(s)), static_cast<double>(hi(s)));
+        max_c[d] = s == st.g ? c : std::max(max_c[d], c);
+        min_c[d] = s == st.g ? c : std::min(min_c[d], c);
+      }
+    }
+    return line_axes(max_c, min_c, params_.line_coupling_ratio);
+  }
 
   bool choose_axes(const grid_type& g, std::array<bool, 3>& halve) const {
     double h[3], h_min = 0.0;
@@ -312,13 +362,10 @@ public:
   static void half_sweep(const Exec& exec, const Level& lv, const field_type& b, const field_type& x, int colour) {
     lv.op.fill_ghosts(exec, x);
     const auto st = lv.op.stencil();
-    const int g = st.g, nx = st.n[0];
-    crosswind::detail::for_each_cell(
-        "crosswind::poisson::Multigrid::gauss_seidel", exec,
-        crosswind::detail::CellBox{{0, g, g}, {(nx + 1) / 2, g + st.n[1], g + st.n[2]}},
-        KOKKOS_LAMBDA(const int ih, const int j, const int k) {
-          const int i = g + 2 * ih + ((j + k + colour) & 1);  // i + j + k - 3g has the colour's parity
-          if (i >= g + nx) return;
+    // The colour's cells have i + j + k - 3g of the colour's parity.
+    crosswind::detail::for_each_colour_cell(
+        "crosswind::poisson::Multigrid::gauss_seidel", exec, lv.op.interior_box(), (colour + st.g) & 1,
+        KOKKOS_LAMBDA(const int i, const int j, const int k) {
           x(i, j, k) = (st.off_diagonal(x, i, j, k) - b(i, j, k)) / st.diagonal(i, j, k);
         });
   }
@@ -397,7 +444,8 @@ public:
     }
     const auto st = lv.op.stencil();
     const auto cp = lv.t, dp = lv.r;
-    const bool point = params_.smoother == Smoother::point;
+    const int line0 = lv.line[0] ? 1 : 0, line1 = lv.line[1] ? 1 : 0, line2 = lv.line[2] ? 1 : 0;
+    const bool point = !line0 && !line1 && !line2;
     Kokkos::parallel_for(
         "crosswind::poisson::Multigrid::serial_smooth", Kokkos::RangePolicy<Exec>(exec, 0, 1), KOKKOS_LAMBDA(const int) {
           auto fill = [&]() {
@@ -422,6 +470,7 @@ public:
             } else {
               for (int a = 0; a < 3; ++a) {
                 const int d = reverse ? 2 - a : a;
+                if ((d == 0 ? line0 : (d == 1 ? line1 : line2)) == 0) continue;
                 const int e1 = d == 0 ? 1 : 0, e2 = d == 2 ? 1 : 2;
                 for (int h = 0; h < 2; ++h) {
                   const int colour = reverse ? 1 - h : h;
@@ -470,7 +519,7 @@ public:
     const int g = st.g, n = st.n[0], ny = st.n[1];
     Kokkos::parallel_for(
         "crosswind::poisson::Multigrid::line_gauss_seidel_planes_x", Kokkos::RangePolicy<Exec>(exec, 0, st.n[2]),
-        KOKKOS_LAMBDA(const int pk) {
+        crosswind::detail::on_local_copy(KOKKOS_LAMBDA(const int pk) {
           const int k = pk + g;
           // Lines (j, k) of the colour: (j - g) + pk has the colour's parity.
           const int j0 = g + ((pk + colour) & 1);
@@ -504,7 +553,7 @@ public:
               x(s, j, k) = next;
             }
           }
-        });
+        }));
   }
 
   // Host: the lines along D (1: y, 2: z) of one colour, a plane (fixed index along the
@@ -519,7 +568,7 @@ public:
     const int g = st.g, n = st.n[D], nx = st.n[0];
     Kokkos::parallel_for(
         "crosswind::poisson::Multigrid::line_gauss_seidel_planes", Kokkos::RangePolicy<Exec>(exec, 0, st.n[E]),
-        KOKKOS_LAMBDA(const int pe) {
+        crosswind::detail::on_local_copy(KOKKOS_LAMBDA(const int pe) {
           const int e = pe + g;
           // Lines (i, e) of the colour: (i - g) + pe has the colour's parity.
           const int i0 = g + ((pe + colour) & 1);
@@ -561,7 +610,7 @@ public:
               at(x, i, s, e) = at(dp, i, s, e) - at(cp, i, s, e) * next;
             }
           }
-        });
+        }));
   }
 
   template <class Exec>
@@ -602,21 +651,35 @@ public:
   // b_c(I) = sum_{children f} V_f r_f / V_I.
   template <class Exec>
   static void restrict_residual(const Exec& exec, const Level& fine, const Level& coarse) {
+    if (fine.halved[0])
+      restrict_residual<2>(exec, fine, coarse);
+    else
+      restrict_residual<1>(exec, fine, coarse);
+  }
+
+  // HX: children along x (2: halved). No loop over the children inside the kernel, so the
+  // loop over I vectorises: along y and z the second child is the first again, weighted 0,
+  // when the axis is not halved (0 x a finite value adds nothing).
+  template <int HX, class Exec>
+  static void restrict_residual(const Exec& exec, const Level& fine, const Level& coarse) {
     const auto sf = fine.op.stencil();
     const auto sc = coarse.op.stencil();
     const auto r = fine.r;
     const auto b = coarse.b;
     const int gf = sf.g, gc = sc.g;
-    const int hx = fine.halved[0] ? 2 : 1, hy = fine.halved[1] ? 2 : 1, hz = fine.halved[2] ? 2 : 1;
+    const int hy = fine.halved[1] ? 2 : 1, hz = fine.halved[2] ? 2 : 1;
+    const Scalar wy = fine.halved[1] ? Scalar(1) : Scalar(0), wz = fine.halved[2] ? Scalar(1) : Scalar(0);
     crosswind::detail::for_each_cell(
         "crosswind::poisson::Multigrid::restrict", exec, coarse.op.interior_box(),
         KOKKOS_LAMBDA(const int I, const int J, const int K) {
-          const int i0 = (I - gc) * hx + gf, j0 = (J - gc) * hy + gf, k0 = (K - gc) * hz + gf;
-          Scalar s = Scalar(0);
-          for (int c = 0; c < hz; ++c)
-            for (int bb = 0; bb < hy; ++bb)
-              for (int a = 0; a < hx; ++a)
-                s += sf.volume(i0 + a, j0 + bb, k0 + c) * r(i0 + a, j0 + bb, k0 + c);
+          const int i0 = (I - gc) * HX + gf, j0 = (J - gc) * hy + gf, k0 = (K - gc) * hz + gf;
+          const int j1 = j0 + hy - 1, k1 = k0 + hz - 1;
+          auto row = [&](int j, int k) {  // the children along x of (j, k), volume-weighted
+            Scalar v = sf.volume(i0, j, k) * r(i0, j, k);
+            if constexpr (HX == 2) v += sf.volume(i0 + 1, j, k) * r(i0 + 1, j, k);
+            return v;
+          };
+          const Scalar s = (row(j0, k0) + wy * row(j1, k0)) + wz * (row(j0, k1) + wy * row(j1, k1));
           b(I, J, K) = s / sc.volume(I, J, K);
         });
   }
@@ -630,14 +693,39 @@ public:
     const auto nx = fine.nb[0], ny = fine.nb[1], nz = fine.nb[2];
     const auto wox = fine.w_own[0], woy = fine.w_own[1], woz = fine.w_own[2];
     const auto wnx = fine.w_nb[0], wny = fine.w_nb[1], wnz = fine.w_nb[2];
+    if (!fine.halved[0]) {
+      crosswind::detail::for_each_cell(
+          "crosswind::poisson::Multigrid::prolong", exec, fine.op.interior_box(),
+          KOKKOS_LAMBDA(const int i, const int j, const int k) {
+            const int ia = ox(i), ib = nx(i), ja = oy(j), jb = ny(j), ka = oz(k), kb = nz(k);
+            const Scalar ua = wox(i), ub = wnx(i), va = woy(j), vb = wny(j), ta = woz(k), tb = wnz(k);
+            const Scalar lo = va * (ua * xc(ia, ja, ka) + ub * xc(ib, ja, ka)) + vb * (ua * xc(ia, jb, ka) + ub * xc(ib, jb, ka));
+            const Scalar hi = va * (ua * xc(ia, ja, kb) + ub * xc(ib, ja, kb)) + vb * (ua * xc(ia, jb, kb) + ub * xc(ib, jb, kb));
+            x(i, j, k) += ta * lo + tb * hi;
+          });
+      return;
+    }
+    // x halved: one work item per coarse cell along x and its two children 2I, 2I + 1, whose
+    // neighbours along x are the coarse cells I - 1 and I + 1 (the ghosts across a periodic
+    // end); so the coarse values are read contiguously instead of through the index arrays
+    // (gathers). A neighbour of weight zero (a non-periodic end) is selected away unread.
+    const int gf = fine.op.ghosts(), gc = coarse.op.ghosts();
+    const auto box = fine.op.interior_box();
     crosswind::detail::for_each_cell(
-        "crosswind::poisson::Multigrid::prolong", exec, fine.op.interior_box(),
-        KOKKOS_LAMBDA(const int i, const int j, const int k) {
-          const int ia = ox(i), ib = nx(i), ja = oy(j), jb = ny(j), ka = oz(k), kb = nz(k);
-          const Scalar ua = wox(i), ub = wnx(i), va = woy(j), vb = wny(j), ta = woz(k), tb = wnz(k);
-          const Scalar lo = va * (ua * xc(ia, ja, ka) + ub * xc(ib, ja, ka)) + vb * (ua * xc(ia, jb, ka) + ub * xc(ib, jb, ka));
-          const Scalar hi = va * (ua * xc(ia, ja, kb) + ub * xc(ib, ja, kb)) + vb * (ua * xc(ia, jb, kb) + ub * xc(ib, jb, kb));
-          x(i, j, k) += ta * lo + tb * hi;
+        "crosswind::poisson::Multigrid::prolong", exec,
+        crosswind::detail::CellBox{{0, box.lo[1], box.lo[2]}, {(box.hi[0] - box.lo[0]) / 2, box.hi[1], box.hi[2]}},
+        KOKKOS_LAMBDA(const int ih, const int j, const int k) {
+          const int I = ih + gc, i = 2 * ih + gf;
+          const int ja = oy(j), jb = ny(j), ka = oz(k), kb = nz(k);
+          const Scalar va = woy(j), vb = wny(j), ta = woz(k), tb = wnz(k);
+          const Scalar aa = va * ta, ab = va * tb, ba = vb * ta, bb = vb * tb;
+          auto column = [&](int c) {
+            return aa * xc(c, ja, ka) + ab * xc(c, ja, kb) + ba * xc(c, jb, ka) + bb * xc(c, jb, kb);
+          };
+          const Scalar own = column(I), below = column(I - 1), above = column(I + 1);
+          const Scalar w_below = wnx(i), w_above = wnx(i + 1), zero(0);
+          x(i, j, k) += wox(i) * own + (w_below != zero ? w_below * below : zero);
+          x(i + 1, j, k) += wox(i + 1) * own + (w_above != zero ? w_above * above : zero);
         });
   }
 

@@ -81,7 +81,7 @@ struct Stencil {
   int n[3]{}, g = 1;
 
   template <class View>
-  KOKKOS_INLINE_FUNCTION Scalar off_diagonal(const View& p, int i, int j, int k) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar off_diagonal(const View& p, int i, int j, int k) const {
     // A zero coefficient (non-periodic boundary face) never uses the ghost, whatever it
     // holds (NaN included): the neighbour is read unconditionally (every array has a ghost
     // layer, so the read is in bounds) and selected away, a form that vectorises.
@@ -100,7 +100,7 @@ struct Stencil {
   }
   /// The two off-diagonal terms along axis d alone.
   template <class View>
-  KOKKOS_INLINE_FUNCTION Scalar off_diagonal_along(const View& p, int i, int j, int k, int d) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar off_diagonal_along(const View& p, int i, int j, int k, int d) const {
     const Scalar zero(0);
     Scalar s = zero;
     if (d == 0) {
@@ -118,14 +118,14 @@ struct Stencil {
     }
     return s;
   }
-  KOKKOS_INLINE_FUNCTION Scalar diagonal(int i, int j, int k) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar diagonal(int i, int j, int k) const {
     return centre[0](i) + centre[1](j) + centre[2](k);
   }
   template <class View>
-  KOKKOS_INLINE_FUNCTION Scalar apply_at(const View& p, int i, int j, int k) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar apply_at(const View& p, int i, int j, int k) const {
     return off_diagonal(p, i, j, k) - diagonal(i, j, k) * p(i, j, k);
   }
-  KOKKOS_INLINE_FUNCTION Scalar volume(int i, int j, int k) const { return width[0](i) * width[1](j) * width[2](k); }
+  KOKKOS_FORCEINLINE_FUNCTION Scalar volume(int i, int j, int k) const { return width[0](i) * width[1](j) * width[2](k); }
 };
 
 } // namespace detail

@@ -52,6 +52,26 @@ struct CellBox {
   bool empty() const { return hi[0] <= lo[0] || hi[1] <= lo[1] || hi[2] <= lo[2]; }
 };
 
+/// f(args...) called on a copy of f on the stack. GCC keeps the View data pointers of a
+/// functor reached through `this` in memory and reloads them at every iteration of an
+/// inner loop (the loop's own stores might change them), which turns a vectorised loop into
+/// gathers and scatters; a local copy, whose address nothing else holds, has them hoisted
+/// (measured at 128^3 with AVX-512: a volume-weighted dot product 6x faster). The line
+/// loops below copy their functor per line for the same reason.
+template <class F>
+struct OnLocalCopy {
+  F f;
+  template <class... Args>
+  KOKKOS_INLINE_FUNCTION void operator()(const Args... args) const {
+    const F local = f;
+    local(args...);
+  }
+};
+template <class F>
+OnLocalCopy<F> on_local_copy(const F& f) {
+  return OnLocalCopy<F>{f};
+}
+
 template <class F>
 struct LineLoop {
   F f;
@@ -59,8 +79,36 @@ struct LineLoop {
   KOKKOS_INLINE_FUNCTION void operator()(const int line) const {
     const int j = j0 + line % nj, k = k0 + line / nj;
     const int a = i0, b = i1;
+    const F fl = f;
     CROSSWIND_SIMD
-    for (int i = a; i < b; ++i) f(i, j, k);
+    for (int i = a; i < b; ++i) fl(i, j, k);
+  }
+};
+
+// The cells of one colour of a line: every other i, from the first whose i + j + k +
+// parity is even. A loop of stride 2 with no branch in it, which vectorises (a bounds test
+// per cell in the functor, as a box over half-indices needs, does not).
+template <class F>
+struct ColourLineLoop {
+  F f;
+  int i0, i1, j0, nj, k0, parity;
+  KOKKOS_INLINE_FUNCTION void operator()(const int line) const {
+    const int j = j0 + line % nj, k = k0 + line / nj;
+    const int a = i0 + ((i0 + j + k + parity) & 1), b = i1;
+    const F fl = f;
+    CROSSWIND_SIMD
+    for (int i = a; i < b; i += 2) fl(i, j, k);
+  }
+};
+
+// Device: one work item per pair of cells along i, the colour's cell of the pair.
+template <class F>
+struct ColourCell {
+  F f;
+  int i0, i1, parity;
+  KOKKOS_INLINE_FUNCTION void operator()(const int ih, const int j, const int k) const {
+    const int i = i0 + 2 * ih + ((i0 + j + k + parity) & 1);
+    if (i < i1) f(i, j, k);
   }
 };
 
@@ -72,8 +120,9 @@ struct LineSum {
     const int j = j0 + line % nj, k = k0 + line / nj;
     const int a = i0, b = i1;
     double s = 0.0;
+    const F fl = f;
     CROSSWIND_SIMD_SUM(s)
-    for (int i = a; i < b; ++i) f(i, j, k, s);
+    for (int i = a; i < b; ++i) fl(i, j, k, s);
     acc += s;
   }
 };
@@ -86,8 +135,9 @@ struct LineSum2 {
     const int j = j0 + line % nj, k = k0 + line / nj;
     const int a = i0, b = i1;
     double s0 = 0.0, s1 = 0.0;
+    const F fl = f;
     CROSSWIND_SIMD_SUM2(s0, s1)
-    for (int i = a; i < b; ++i) f(i, j, k, s0, s1);
+    for (int i = a; i < b; ++i) fl(i, j, k, s0, s1);
     acc0 += s0;
     acc1 += s1;
   }
@@ -101,8 +151,9 @@ struct LineMax {
     const int j = j0 + line % nj, k = k0 + line / nj;
     const int a = i0, b = i1;
     double m = acc;
+    const F fl = f;
     CROSSWIND_SIMD_MAX(m)
-    for (int i = a; i < b; ++i) f(i, j, k, m);
+    for (int i = a; i < b; ++i) fl(i, j, k, m);
     if (m > acc) acc = m;
   }
 };
@@ -124,6 +175,21 @@ void for_each_cell(const char* label, const Exec& exec, const CellBox& box, cons
                          LineLoop<F>{f, box.lo[0], box.hi[0], box.lo[1], nj, box.lo[2]});
   } else {
     Kokkos::parallel_for(label, device_box(exec, box), f);
+  }
+}
+
+/// f(i, j, k) for the cells of `box` with i + j + k + parity even (one colour of a red-black
+/// ordering; parity 0 or 1); launches on `exec`, does not fence.
+template <class Exec, class F>
+void for_each_colour_cell(const char* label, const Exec& exec, const CellBox& box, int parity, const F& f) {
+  if (box.empty()) return;
+  const int nj = box.hi[1] - box.lo[1], nk = box.hi[2] - box.lo[2];
+  if constexpr (is_host_exec_v<Exec>) {
+    Kokkos::parallel_for(label, Kokkos::RangePolicy<Exec>(exec, 0, nj * nk),
+                         ColourLineLoop<F>{f, box.lo[0], box.hi[0], box.lo[1], nj, box.lo[2], parity & 1});
+  } else {
+    const CellBox half{{0, box.lo[1], box.lo[2]}, {(box.hi[0] - box.lo[0] + 1) / 2, box.hi[1], box.hi[2]}};
+    Kokkos::parallel_for(label, device_box(exec, half), ColourCell<F>{f, box.lo[0], box.hi[0], parity & 1});
   }
 }
 

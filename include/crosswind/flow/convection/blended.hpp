@@ -24,11 +24,11 @@ struct Blended {
 
   Blended() = default;
   /// \param upwind_share β in [0, 1]
-  KOKKOS_INLINE_FUNCTION explicit Blended(double upwind_share, A a = A{}, B b = B{})
+  KOKKOS_FORCEINLINE_FUNCTION explicit Blended(double upwind_share, A a = A{}, B b = B{})
       : first(a), second(b), share(upwind_share) {}
 
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION Scalar face_value(const FaceStencil<Scalar>& s) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar face_value(const FaceStencil<Scalar>& s) const {
     const Scalar b = static_cast<Scalar>(share);
     return (Scalar(1) - b) * first.face_value(s) + b * second.face_value(s);
   }

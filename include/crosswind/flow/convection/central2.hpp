@@ -21,9 +21,8 @@ struct Central2 {
   static constexpr const char* name = "central2";
 
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION Scalar face_value(const FaceStencil<Scalar>& s) const {
-    const Scalar t = (s.xf - s.x[1]) / (s.x[2] - s.x[1]);
-    return s.q[1] + (s.q[2] - s.q[1]) * t;
+  KOKKOS_FORCEINLINE_FUNCTION Scalar face_value(const FaceStencil<Scalar>& s) const {
+    return s.q[1] + (s.q[2] - s.q[1]) * s.t;  // t = (x_f − x_i)/(x_{i+1} − x_i), precomputed
   }
 };
 

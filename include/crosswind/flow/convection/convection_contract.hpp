@@ -10,11 +10,14 @@
 ///
 /// Contract. A scheme `S` (small, trivially copyable, captured by value in kernels) offers
 ///   - `static constexpr int stencil_half_width`: the ghost layers it needs (>= 1). A scheme
-///     of half-width 1 reads only `q[1]`, `q[2]` (and `x[1]`, `x[2]`); the kernel then fills
+///     of half-width 1 reads only `q[1]`, `q[2]` (and `x[1]`, `x[2]`, `t`); the kernel then fills
 ///     `q[0]`, `q[3]` with copies of their neighbours and never touches the second ghost layer;
 ///   - `static constexpr const char* name`: the case-file value that selects it;
-///   - `KOKKOS_INLINE_FUNCTION double face_value(const FaceStencil<double>& s) const`
-///     (a template over the scalar type in every member here).
+///   - `KOKKOS_FORCEINLINE_FUNCTION double face_value(const FaceStencil<double>& s) const`
+///     (a template over the scalar type in every member here). Force-inlined: the kernel
+///     calls it for six faces per point inside a vectorised loop, and a call the compiler
+///     declines to inline (GCC 12 did, for KawamuraKuwahara3) makes that loop scalar, 7x
+///     slower at 128^3.
 ///
 /// Signature choice. The brief suggested `face_value(a, q, x, xf)`; the stencil is passed as
 /// one small struct instead, because a zoned scheme also needs the face's position in space
@@ -37,6 +40,7 @@ struct FaceStencil {
   Scalar q[4];         ///< transported quantity at points i−1, i, i+1, i+2 [m/s]
   Scalar x[4];         ///< their coordinates along the flux direction [m]
   Scalar xf;           ///< face coordinate along the flux direction, x[1] < xf < x[2] [m]
+  Scalar t;            ///< (xf − x[1]) / (x[2] − x[1]), from the grid's precomputed metrics
   Scalar position[3];  ///< the face centre in space (x, y, z) [m], for zoned schemes
 };
 

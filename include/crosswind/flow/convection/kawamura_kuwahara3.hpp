@@ -32,7 +32,7 @@ struct KawamuraKuwahara3 {
   static constexpr const char* name = "kawamura_kuwahara3";
 
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION Scalar face_value(const FaceStencil<Scalar>& s) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar face_value(const FaceStencil<Scalar>& s) const {
     const Scalar* x = s.x;
     const Scalar* q = s.q;
     // Newton divided differences of the cubic through the four points.

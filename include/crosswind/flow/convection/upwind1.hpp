@@ -13,7 +13,7 @@ struct Upwind1 {
   static constexpr const char* name = "upwind1";
 
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION Scalar face_value(const FaceStencil<Scalar>& s) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar face_value(const FaceStencil<Scalar>& s) const {
     return s.a >= Scalar(0) ? s.q[1] : s.q[2];
   }
 };

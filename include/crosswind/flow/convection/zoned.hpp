@@ -19,7 +19,7 @@ struct Box {
   double hi[3] = {0.0, 0.0, 0.0};
 
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION bool contains(const Scalar* p) const {
+  KOKKOS_FORCEINLINE_FUNCTION bool contains(const Scalar* p) const {
     return p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1] && p[2] >= lo[2] && p[2] <= hi[2];
   }
 };
@@ -39,11 +39,11 @@ struct Zoned {
   Box region{};  ///< where `inner` applies [m]
 
   Zoned() = default;
-  KOKKOS_INLINE_FUNCTION Zoned(const Box& box, Inner in = Inner{}, Outer out = Outer{})
+  KOKKOS_FORCEINLINE_FUNCTION Zoned(const Box& box, Inner in = Inner{}, Outer out = Outer{})
       : inner(in), outer(out), region(box) {}
 
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION Scalar face_value(const FaceStencil<Scalar>& s) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar face_value(const FaceStencil<Scalar>& s) const {
     return region.contains(s.position) ? inner.face_value(s) : outer.face_value(s);
   }
 };

@@ -33,7 +33,7 @@ struct EddyViscosityKernel {
   MetricView centres0, centres1, centres2, widths0, widths1, widths2;
   int g;
 
-  KOKKOS_INLINE_FUNCTION void operator()(const int ii, const int jj, const int kk) const {
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(const int ii, const int jj, const int kk) const {
     const int i = ii + g, j = jj + g, k = kk + g;
     const scalar dx = widths0(i), dy = widths1(j), dz = widths2(k);
     CellState<scalar> s;

@@ -11,7 +11,7 @@ struct NoModel {
   static constexpr bool needs_wall_distance = false;
 
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION Scalar nu_t(const CellState<Scalar>&) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar nu_t(const CellState<Scalar>&) const {
     return Scalar(0);
   }
 };

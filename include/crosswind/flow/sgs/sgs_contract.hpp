@@ -7,7 +7,7 @@
 ///   - `static constexpr const char* name`: the case-file value that selects it;
 ///   - `static constexpr bool needs_wall_distance`: whether eddy_viscosity() must be given a
 ///     wall-distance field (CellState::wall_distance is otherwise +infinity-like, 1e30 m);
-///   - `KOKKOS_INLINE_FUNCTION double nu_t(const CellState<double>& s) const`: the eddy
+///   - `KOKKOS_FORCEINLINE_FUNCTION double nu_t(const CellState<double>& s) const`: the eddy
 ///     viscosity [m²/s] at one cell centre (a template over the scalar type in every member).
 ///
 /// A wall-damping policy `D` for Smagorinsky offers `needs_wall_distance` and
@@ -31,7 +31,7 @@ struct CellState {
 
 /// S_ij S_ij with S_ij = ½(g_ij + g_ji) [1/s²]; |S| = sqrt(2 S_ij S_ij).
 template <class Scalar>
-KOKKOS_INLINE_FUNCTION Scalar strain_rate_squared(const CellState<Scalar>& s) {
+KOKKOS_FORCEINLINE_FUNCTION Scalar strain_rate_squared(const CellState<Scalar>& s) {
   Scalar ss = 0;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {

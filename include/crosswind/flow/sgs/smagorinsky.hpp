@@ -30,7 +30,7 @@ namespace crosswind::flow::sgs {
 struct NoDamping {
   static constexpr bool needs_wall_distance = false;
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION Scalar factor(const CellState<Scalar>&) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar factor(const CellState<Scalar>&) const {
     return Scalar(1);
   }
 };
@@ -49,7 +49,7 @@ struct VanDriest {
   VanDriestParams params{};
 
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION Scalar friction_velocity(Scalar speed, Scalar y) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar friction_velocity(Scalar speed, Scalar y) const {
     const Scalar nu = static_cast<Scalar>(params.nu);
     Scalar ut = math::sqrt(nu * speed / y);
     if (ut * y / nu <= Scalar(11)) return ut;
@@ -59,7 +59,7 @@ struct VanDriest {
   }
 
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION Scalar factor(const CellState<Scalar>& s) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar factor(const CellState<Scalar>& s) const {
     const Scalar speed = math::sqrt(s.velocity[0] * s.velocity[0] + s.velocity[1] * s.velocity[1] +
                                     s.velocity[2] * s.velocity[2]);
     const Scalar y = s.wall_distance;
@@ -83,7 +83,7 @@ struct Smagorinsky {
   Damping damping{};
 
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION Scalar nu_t(const CellState<Scalar>& s) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar nu_t(const CellState<Scalar>& s) const {
     const Scalar l = static_cast<Scalar>(cs) * damping.factor(s) * s.delta;
     return l * l * math::sqrt(Scalar(2) * strain_rate_squared(s));
   }

@@ -17,7 +17,7 @@ struct Wale {
   double cw = 0.5;  ///< C_w [-] (Nicoud & Ducros' value; 0.325 is also common)
 
   template <class Scalar>
-  KOKKOS_INLINE_FUNCTION Scalar nu_t(const CellState<Scalar>& s) const {
+  KOKKOS_FORCEINLINE_FUNCTION Scalar nu_t(const CellState<Scalar>& s) const {
     Scalar g2[3][3];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
