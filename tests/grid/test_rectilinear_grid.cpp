@@ -38,7 +38,7 @@ TEST(RectilinearGrid, GhostNodesContinueTheAxis) {
 }
 
 TEST(RectilinearGrid, DerivedMetricsMatchTheirDefinitions) {
-  // The inverses and weights the kernels multiply by, against the widths and centres, on
+  // The inverses, weights and cube roots the kernels multiply by, against the widths and centres, on
   // the stretched axis and across its ghosts (periodic and mirrored).
   for (const bool periodic : {true, false}) {
     const auto grid = box(periodic);
@@ -50,14 +50,19 @@ TEST(RectilinearGrid, DerivedMetricsMatchTheirDefinitions) {
       ASSERT_EQ(iw.extent(0), w.extent(0));
       ASSERT_EQ(is.extent(0), w.extent(0));
       ASSERT_EQ(nw.extent(0), w.extent(0));
+      const auto cr = to_host(grid.width_cube_roots(d));
+      ASSERT_EQ(cr.extent(0), w.extent(0));
       for (std::size_t s = 0; s < w.extent(0); ++s) {
         EXPECT_NEAR(iw(s) * w(s), 1.0, 1e-15) << "axis " << d << ", index " << s;
+        EXPECT_NEAR(cr(s) * cr(s) * cr(s) / w(s), 1.0, 1e-15) << "axis " << d << ", index " << s;
         if (s == 0) continue;
         EXPECT_NEAR(is(s) * (xc(s) - xc(s - 1)), 1.0, 1e-15) << "axis " << d << ", index " << s;
         // The linear-interpolation weight of centre s at node s.
         const auto node = to_host(grid.nodes(d));
         EXPECT_NEAR(nw(s), (node(s) - xc(s - 1)) / (xc(s) - xc(s - 1)), 1e-14) << "axis " << d << ", index " << s;
-        if (d > 0) EXPECT_NEAR(nw(s), 0.5, 1e-14);  // y and z are uniform
+        if (d > 0) {
+          EXPECT_NEAR(nw(s), 0.5, 1e-14);  // y and z are uniform
+        }
       }
     }
   }

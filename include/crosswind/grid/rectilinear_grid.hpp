@@ -9,6 +9,7 @@
 /// across a periodic boundary with the other end's spacing, at a wall mirrored.
 
 #include <array>
+#include <cmath>
 #include <string>
 
 #include <Kokkos_Core.hpp>
@@ -65,6 +66,9 @@ public:
   /// lower cell s − 1 in a width-weighted mean of the two cells (index s >= 1; index 0
   /// holds 0.5).
   const metric_view& node_weights(int d) const { return node_weights_[d]; }
+  /// ∛widths(d)(s): the SGS filter width ∛(Δx Δy Δz) is their product, so a kernel needs
+  /// no cube root (a library call, which keeps its loop from vectorising).
+  const metric_view& width_cube_roots(int d) const { return width_cube_roots_[d]; }
 
 private:
   void build_metrics(int d, const char* name) {
@@ -98,7 +102,10 @@ private:
     auto host_inverse_spacings =
         Kokkos::View<double*, Kokkos::HostSpace>("crosswind::grid::inverse_spacings_host", n + 2 * g);
     auto host_node_weights = Kokkos::View<double*, Kokkos::HostSpace>("crosswind::grid::node_weights_host", n + 2 * g);
+    auto host_width_cube_roots =
+        Kokkos::View<double*, Kokkos::HostSpace>("crosswind::grid::width_cube_roots_host", n + 2 * g);
     for (int i = 0; i < n + 2 * g; ++i) {
+      host_width_cube_roots(i) = std::cbrt(host_widths(i));
       host_inverse_widths(i) = 1.0 / host_widths(i);
       host_inverse_spacings(i) = i > 0 ? 1.0 / (host_centres(i) - host_centres(i - 1)) : 0.0;
       host_node_weights(i) = i > 0 ? host_widths(i - 1) / (host_widths(i - 1) + host_widths(i)) : 0.5;
@@ -106,6 +113,8 @@ private:
     inverse_widths_[d] = metric_view("crosswind::grid::inverse_widths_" + axis, n + 2 * g);
     inverse_spacings_[d] = metric_view("crosswind::grid::inverse_spacings_" + axis, n + 2 * g);
     node_weights_[d] = metric_view("crosswind::grid::node_weights_" + axis, n + 2 * g);
+    width_cube_roots_[d] = metric_view("crosswind::grid::width_cube_roots_" + axis, n + 2 * g);
+    Kokkos::deep_copy(width_cube_roots_[d], host_width_cube_roots);
     Kokkos::deep_copy(inverse_widths_[d], host_inverse_widths);
     Kokkos::deep_copy(inverse_spacings_[d], host_inverse_spacings);
     Kokkos::deep_copy(node_weights_[d], host_node_weights);
@@ -114,7 +123,8 @@ private:
   std::array<Axis, 3> axes_;
   int ghosts_;
   std::array<bool, 3> periodic_;
-  std::array<metric_view, 3> nodes_, centres_, widths_, inverse_widths_, inverse_spacings_, node_weights_;
+  std::array<metric_view, 3> nodes_, centres_, widths_, inverse_widths_, inverse_spacings_, node_weights_,
+      width_cube_roots_;
 };
 
 } // namespace crosswind::grid

@@ -16,7 +16,6 @@
 
 #include <crosswind/core/detail/cell_loop.hpp>
 #include <crosswind/core/error.hpp>
-#include <crosswind/core/kokkos_compat.hpp>
 #include <crosswind/flow/sgs/sgs_contract.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
 
@@ -30,32 +29,38 @@ struct EddyViscosityKernel {
   Model model;
   FieldView u, v, w, nu_t;
   WallView wall;
-  MetricView centres0, centres1, centres2, widths0, widths1, widths2;
+  MetricView centres0, centres1, centres2, inverse_widths0, inverse_widths1, inverse_widths2, cube_roots0, cube_roots1,
+      cube_roots2;
   int g;
 
   KOKKOS_FORCEINLINE_FUNCTION void operator()(const int ii, const int jj, const int kk) const {
     const int i = ii + g, j = jj + g, k = kk + g;
-    const scalar dx = widths0(i), dy = widths1(j), dz = widths2(k);
+    // Inverse lengths, so that the gradient is multiplications only (a division costs
+    // several multiplications' time, vectorised or not).
+    const scalar rx = inverse_widths0(i), ry = inverse_widths1(j), rz = inverse_widths2(k);
     CellState<scalar> s;
     // Face means at the centres of cell (i, j, k) and its neighbours.
     auto ub = [&](int a, int b, int c) { return scalar(0.5) * (u(a, b, c) + u(a + 1, b, c)); };
     auto vb = [&](int a, int b, int c) { return scalar(0.5) * (v(a, b, c) + v(a, b + 1, c)); };
     auto wb = [&](int a, int b, int c) { return scalar(0.5) * (w(a, b, c) + w(a, b, c + 1)); };
-    const scalar hx = centres0(i + 1) - centres0(i - 1), hy = centres1(j + 1) - centres1(j - 1),
-                 hz = centres2(k + 1) - centres2(k - 1);
-    s.grad[0][0] = (u(i + 1, j, k) - u(i, j, k)) / dx;
-    s.grad[0][1] = (ub(i, j + 1, k) - ub(i, j - 1, k)) / hy;
-    s.grad[0][2] = (ub(i, j, k + 1) - ub(i, j, k - 1)) / hz;
-    s.grad[1][0] = (vb(i + 1, j, k) - vb(i - 1, j, k)) / hx;
-    s.grad[1][1] = (v(i, j + 1, k) - v(i, j, k)) / dy;
-    s.grad[1][2] = (vb(i, j, k + 1) - vb(i, j, k - 1)) / hz;
-    s.grad[2][0] = (wb(i + 1, j, k) - wb(i - 1, j, k)) / hx;
-    s.grad[2][1] = (wb(i, j + 1, k) - wb(i, j - 1, k)) / hy;
-    s.grad[2][2] = (w(i, j, k + 1) - w(i, j, k)) / dz;
+    // 1 / (x^c_{i+1} − x^c_{i−1}), the centred difference over the two neighbours.
+    const scalar one(1);
+    const scalar qx = one / static_cast<scalar>(centres0(i + 1) - centres0(i - 1)),
+                 qy = one / static_cast<scalar>(centres1(j + 1) - centres1(j - 1)),
+                 qz = one / static_cast<scalar>(centres2(k + 1) - centres2(k - 1));
+    s.grad[0][0] = (u(i + 1, j, k) - u(i, j, k)) * rx;
+    s.grad[0][1] = (ub(i, j + 1, k) - ub(i, j - 1, k)) * qy;
+    s.grad[0][2] = (ub(i, j, k + 1) - ub(i, j, k - 1)) * qz;
+    s.grad[1][0] = (vb(i + 1, j, k) - vb(i - 1, j, k)) * qx;
+    s.grad[1][1] = (v(i, j + 1, k) - v(i, j, k)) * ry;
+    s.grad[1][2] = (vb(i, j, k + 1) - vb(i, j, k - 1)) * qz;
+    s.grad[2][0] = (wb(i + 1, j, k) - wb(i - 1, j, k)) * qx;
+    s.grad[2][1] = (wb(i, j + 1, k) - wb(i, j - 1, k)) * qy;
+    s.grad[2][2] = (w(i, j, k + 1) - w(i, j, k)) * rz;
     s.velocity[0] = ub(i, j, k);
     s.velocity[1] = vb(i, j, k);
     s.velocity[2] = wb(i, j, k);
-    s.delta = math::cbrt(dx * dy * dz);
+    s.delta = static_cast<scalar>(cube_roots0(i) * cube_roots1(j) * cube_roots2(k));  // ∛(Δx Δy Δz)
     if constexpr (HasWall)
       s.wall_distance = wall(i, j, k);
     else
@@ -76,8 +81,9 @@ void launch_eddy_viscosity(const Exec& exec, const grid::RectilinearGrid<MemoryS
                       "eddy_viscosity: nu_t has extent {} along axis {}, expected a Cell field ({})", nu_t.extent(d),
                       d, grid.cells(d) + 2 * g);
   EddyViscosityKernel<Model, FieldView, WallView, metric, HasWall> kernel{
-      model, u, v, w, nu_t, wall, grid.centres(0), grid.centres(1), grid.centres(2), grid.widths(0), grid.widths(1),
-      grid.widths(2), g};
+      model, u, v, w, nu_t, wall, grid.centres(0), grid.centres(1), grid.centres(2), grid.inverse_widths(0),
+      grid.inverse_widths(1), grid.inverse_widths(2), grid.width_cube_roots(0), grid.width_cube_roots(1),
+      grid.width_cube_roots(2), g};
   crosswind::detail::for_each_cell("crosswind::flow::sgs::eddy_viscosity", exec,
                                    crosswind::detail::CellBox{{0, 0, 0}, {grid.cells(0), grid.cells(1), grid.cells(2)}},
                                    kernel);
