@@ -208,3 +208,59 @@ TEST(PoissonMultigrid, ThinAxesCollapseWithoutSingularLines) {
   EXPECT_TRUE(std::isfinite(st.relative_residual));
   EXPECT_LE(st.iterations, 8);
 }
+
+TEST(PoissonMultigrid, PointSweepIsTheRedBlackGaussSeidelSweep) {
+  // The smoother's sweep (on the host one pass over memory, slab by slab; on a device two
+  // half-sweeps) against a plain red-black Gauss-Seidel written here: colour c's cells
+  // (i + j + k + c + g even, array indices) all updated from the same stencil, then the
+  // other colour, periodic ghosts filled before each. The arithmetic per cell is the same,
+  // so the two agree to the bit, on even and odd boxes, with one plane, and in reverse.
+  struct Case {
+    std::array<int, 3> n;
+    std::array<bool, 3> periodic;
+  };
+  const std::vector<Case> cases{{{16, 12, 8}, {true, true, true}},  {{13, 9, 7}, {true, true, true}},
+                                {{13, 9, 7}, {true, false, false}}, {{40, 20, 1}, {false, true, false}},
+                                {{20, 10, 3}, {false, false, true}}, {{9, 11, 15}, {false, false, false}}};
+  poisson::MultigridParams params;
+  params.smoother = poisson::Smoother::point;
+  for (const Case& c : cases) {
+    const std::array<grid::Axis, 3> axes{grid::Axis::clustered(0, 2, c.n[0], 0.8, 1.2, 4, 0.2),
+                                         grid::Axis::uniform(0, 1, c.n[1]), grid::Axis::uniform(0, 0.5, c.n[2])};
+    const Grid grid(axes, 1, c.periodic);
+    const grid::RectilinearGrid<Kokkos::HostSpace> host_grid(axes, 1, c.periodic);
+    const PoissonBoundary boundary = PoissonBoundary::for_grid(grid, BoundaryKind::dirichlet);
+    const poisson::MultigridPreconditioner<> mg(grid, boundary, params);
+    const poisson::PoissonOperator<Kokkos::HostSpace> host_op(host_grid, boundary);
+    const auto st = host_op.stencil();
+    for (const bool reverse : {false, true}) {
+      const Field b = sample(grid, [](double x, double y, double z) { return std::sin(3 * x + y) - z * z; });
+      const Field x = sample(grid, [](double x, double y, double z) { return std::cos(x - 2 * y) + z; });
+      // Copies of their own (a mirror "view" of a host field would be the field itself).
+      auto bh = Kokkos::create_mirror(b);
+      auto xh = Kokkos::create_mirror(x);
+      Kokkos::deep_copy(bh, b);
+      Kokkos::deep_copy(xh, x);
+      const int sweeps = 2;
+      mg.smooth(Kokkos::DefaultExecutionSpace(), 0, b, x, sweeps, reverse);
+      const int g = st.g;
+      for (int s = 0; s < sweeps; ++s)
+        for (int h = 0; h < 2; ++h) {
+          const int colour = reverse ? 1 - h : h;
+          host_op.fill_ghosts(Kokkos::DefaultHostExecutionSpace(), xh);
+          for (int k = g; k < g + c.n[2]; ++k)
+            for (int j = g; j < g + c.n[1]; ++j)
+              for (int i = g; i < g + c.n[0]; ++i)
+                if ((i + j + k + colour + g) % 2 == 0)
+                  xh(i, j, k) = (st.off_diagonal(xh, i, j, k) - bh(i, j, k)) / st.diagonal(i, j, k);
+        }
+      const auto result = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x);
+      int differing = 0;
+      for (int k = g; k < g + c.n[2]; ++k)
+        for (int j = g; j < g + c.n[1]; ++j)
+          for (int i = g; i < g + c.n[0]; ++i) differing += result(i, j, k) != xh(i, j, k) ? 1 : 0;
+      EXPECT_EQ(differing, 0) << c.n[0] << "x" << c.n[1] << "x" << c.n[2] << " periodic " << c.periodic[0]
+                              << c.periodic[1] << c.periodic[2] << (reverse ? " reverse" : "");
+    }
+  }
+}

@@ -27,8 +27,9 @@
 /// The term is evaluated at every point of each component's field except the ghosts (on a
 /// wall axis that includes the two boundary faces, which the solver overwrites). The ghost
 /// layers of u, v, w must be filled before the call (halo exchange, boundary conditions);
-/// the grid needs at least Scheme::stencil_half_width of them. Launches three kernels on
-/// `exec` and does not fence; allocates nothing.
+/// the grid needs at least Scheme::stencil_half_width of them. One launch on a host `exec` (the
+/// three components line by line, for_each_face_point), three on a device; does not fence,
+/// allocates nothing.
 
 #include <Kokkos_Core.hpp>
 
@@ -141,25 +142,22 @@ struct ConvectiveTermKernel {
   }
 };
 
-template <int C, class Exec, class Scheme, class MemorySpace, class FieldView>
-void launch_convective_term(const Exec& exec, const grid::RectilinearGrid<MemorySpace>& grid, const Scheme& scheme,
-                            const FieldView& u, const FieldView& v, const FieldView& w, const FieldView& out) {
+template <int C, class Scheme, class MemorySpace, class FieldView>
+auto convective_term_kernel(const grid::RectilinearGrid<MemorySpace>& grid, const Scheme& scheme, const FieldView& u,
+                            const FieldView& v, const FieldView& w, const FieldView& out) {
   using metric = typename grid::RectilinearGrid<MemorySpace>::metric_view;
   const int g = grid.ghosts();
-  int n[3];
-  for (int d = 0; d < 3; ++d) n[d] = grid.cells(d) + (d == C ? 1 : 0);
-  for (int d = 0; d < 3; ++d)
-    CROSSWIND_REQUIRE(static_cast<int>(out.extent(d)) == n[d] + 2 * g,
+  for (int d = 0; d < 3; ++d) {
+    const int n = grid.cells(d) + (d == C ? 1 : 0);
+    CROSSWIND_REQUIRE(static_cast<int>(out.extent(d)) == n + 2 * g,
                       "convective_term: output for component {} has extent {} along axis {}, expected {}", C,
-                      out.extent(d), d, n[d] + 2 * g);
-  ConvectiveTermKernel<C, Scheme, FieldView, metric> kernel{
+                      out.extent(d), d, n + 2 * g);
+  }
+  return ConvectiveTermKernel<C, Scheme, FieldView, metric>{
       scheme, u, v, w, out, grid.nodes(0), grid.nodes(1), grid.nodes(2), grid.centres(0), grid.centres(1),
       grid.centres(2), grid.inverse_widths(0), grid.inverse_widths(1), grid.inverse_widths(2),
       grid.inverse_spacings(0), grid.inverse_spacings(1), grid.inverse_spacings(2), grid.node_weights(0),
       grid.node_weights(1), grid.node_weights(2), g};
-  static const char* labels[3] = {"crosswind::flow::convective_term_u", "crosswind::flow::convective_term_v",
-                                  "crosswind::flow::convective_term_w"};
-  crosswind::detail::for_each_cell(labels[C], exec, crosswind::detail::CellBox{{0, 0, 0}, {n[0], n[1], n[2]}}, kernel);
 }
 
 } // namespace detail
@@ -179,9 +177,11 @@ void convective_term(const Exec& exec, const grid::RectilinearGrid<MemorySpace>&
   CROSSWIND_REQUIRE(grid.ghosts() >= Scheme::stencil_half_width,
                     "convective_term: scheme '{}' needs {} ghost layers, the grid has {}", Scheme::name,
                     Scheme::stencil_half_width, grid.ghosts());
-  detail::launch_convective_term<0>(exec, grid, scheme, u, v, w, Cu);
-  detail::launch_convective_term<1>(exec, grid, scheme, u, v, w, Cv);
-  detail::launch_convective_term<2>(exec, grid, scheme, u, v, w, Cw);
+  crosswind::detail::for_each_face_point("crosswind::flow::convective_term", exec,
+                                         {grid.cells(0), grid.cells(1), grid.cells(2)},
+                                         detail::convective_term_kernel<0>(grid, scheme, u, v, w, Cu),
+                                         detail::convective_term_kernel<1>(grid, scheme, u, v, w, Cv),
+                                         detail::convective_term_kernel<2>(grid, scheme, u, v, w, Cw));
 }
 
 /// \brief As above, on the default execution space.

@@ -23,8 +23,9 @@
 /// control volumes of convective_term.hpp.
 ///
 /// Evaluated at every point of each component's field except the ghosts. The ghost layers
-/// (one) of u, v, w and of ν_t must be filled. Launches three kernels on `exec`, does not
-/// fence, allocates nothing.
+/// (one) of u, v, w and of ν_t must be filled. One launch on a host `exec` (the three
+/// components line by line, for_each_face_point), three on a device; does not fence,
+/// allocates nothing.
 
 #include <Kokkos_Core.hpp>
 
@@ -96,28 +97,23 @@ struct ViscousTermKernel {
   }
 };
 
-template <int C, class Exec, class MemorySpace, class FieldView>
-void launch_viscous_term(const Exec& exec, const grid::RectilinearGrid<MemorySpace>& grid, double nu,
-                         const FieldView& nu_t, const FieldView& u, const FieldView& v, const FieldView& w,
-                         const FieldView& out) {
+template <int C, class MemorySpace, class FieldView>
+auto viscous_term_kernel(const grid::RectilinearGrid<MemorySpace>& grid, double nu, const FieldView& nu_t,
+                         const FieldView& u, const FieldView& v, const FieldView& w, const FieldView& out) {
   using metric = typename grid::RectilinearGrid<MemorySpace>::metric_view;
   const int g = grid.ghosts();
-  int n[3];
-  for (int d = 0; d < 3; ++d) n[d] = grid.cells(d) + (d == C ? 1 : 0);
   for (int d = 0; d < 3; ++d) {
-    CROSSWIND_REQUIRE(static_cast<int>(out.extent(d)) == n[d] + 2 * g,
+    const int n = grid.cells(d) + (d == C ? 1 : 0);
+    CROSSWIND_REQUIRE(static_cast<int>(out.extent(d)) == n + 2 * g,
                       "viscous_term: output for component {} has extent {} along axis {}, expected {}", C,
-                      out.extent(d), d, n[d] + 2 * g);
+                      out.extent(d), d, n + 2 * g);
     CROSSWIND_REQUIRE(static_cast<int>(nu_t.extent(d)) == grid.cells(d) + 2 * g,
                       "viscous_term: nu_t is not a Cell field along axis {}", d);
   }
   using scalar = typename FieldView::non_const_value_type;
-  ViscousTermKernel<C, FieldView, metric> kernel{
+  return ViscousTermKernel<C, FieldView, metric>{
       static_cast<scalar>(nu), u, v, w, nu_t, out, grid.inverse_widths(0), grid.inverse_widths(1),
       grid.inverse_widths(2), grid.inverse_spacings(0), grid.inverse_spacings(1), grid.inverse_spacings(2), g};
-  static const char* labels[3] = {"crosswind::flow::viscous_term_u", "crosswind::flow::viscous_term_v",
-                                  "crosswind::flow::viscous_term_w"};
-  crosswind::detail::for_each_cell(labels[C], exec, crosswind::detail::CellBox{{0, 0, 0}, {n[0], n[1], n[2]}}, kernel);
 }
 
 } // namespace detail
@@ -133,9 +129,11 @@ void viscous_term(const Exec& exec, const grid::RectilinearGrid<MemorySpace>& gr
                   const FieldView& u, const FieldView& v, const FieldView& w, const FieldView& Du,
                   const FieldView& Dv, const FieldView& Dw) {
   static_assert(FieldView::rank == 3, "viscous_term: fields are rank-3 Views");
-  detail::launch_viscous_term<0>(exec, grid, nu, nu_t, u, v, w, Du);
-  detail::launch_viscous_term<1>(exec, grid, nu, nu_t, u, v, w, Dv);
-  detail::launch_viscous_term<2>(exec, grid, nu, nu_t, u, v, w, Dw);
+  crosswind::detail::for_each_face_point("crosswind::flow::viscous_term", exec,
+                                         {grid.cells(0), grid.cells(1), grid.cells(2)},
+                                         detail::viscous_term_kernel<0>(grid, nu, nu_t, u, v, w, Du),
+                                         detail::viscous_term_kernel<1>(grid, nu, nu_t, u, v, w, Dv),
+                                         detail::viscous_term_kernel<2>(grid, nu, nu_t, u, v, w, Dw));
 }
 
 } // namespace crosswind::flow

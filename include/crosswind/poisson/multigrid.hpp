@@ -202,8 +202,12 @@ public:
     }
     for (int s = 0; s < sweeps; ++s) {
       if (!lv.line[0] && !lv.line[1] && !lv.line[2]) {
-        half_sweep(exec, lv, b, x, reverse ? 1 : 0);
-        half_sweep(exec, lv, b, x, reverse ? 0 : 1);
+        if constexpr (crosswind::detail::is_host_exec_v<Exec>) {
+          point_sweep_one_pass(exec, lv, b, x, reverse ? 1 : 0);
+        } else {
+          half_sweep(exec, lv, b, x, reverse ? 1 : 0);
+          half_sweep(exec, lv, b, x, reverse ? 0 : 1);
+        }
       } else {
         for (int a = 0; a < 3; ++a) {
           const int d = reverse ? 2 - a : a;
@@ -370,6 +374,80 @@ public:
         });
   }
 
+  // The periodic wrap of level lv's field x, to be applied point by point (or line by
+  // line) inside a kernel: what fill_ghosts does, for kernels that refresh ghosts between
+  // their own updates.
+  static typename grid::LocalHalo<MemorySpace>::template Wrap<field_type> local_wrap(const Level& lv,
+                                                                                    const field_type& x) {
+    typename grid::LocalHalo<MemorySpace>::template Wrap<field_type> halo;
+    halo.f = x;
+    halo.g = lv.op.ghosts();
+    for (int d = 0; d < 3; ++d) {
+      halo.n[d] = lv.op.cells(d);
+      halo.e[d] = static_cast<int>(x.extent(d));
+      halo.periodic[d] = lv.op.periodic(d) ? 1 : 0;
+    }
+    return halo;
+  }
+
+  // One red-black sweep (colour `first`, then the other) in one pass over memory, on the
+  // host: the half-sweeps above read and write all of x and b twice. The interior planes
+  // are split into one slab per thread; a thread updates, plane by plane, the first colour
+  // of plane k and then the second colour of plane k - 1, whose neighbours on both sides
+  // then hold their new first-colour values. The second colour of a slab's two end planes
+  // needs the neighbouring slabs' (and, across a periodic z, the far end's) first colour:
+  // it follows in a second, short launch after the halo exchange. Between the two colours
+  // of a plane its periodic x and y ghosts are refreshed (LocalHalo's wrap, a plane at a
+  // time; a decomposed domain would exchange there). Each cell is thus updated from the
+  // same values as by the two half-sweeps, and the result is the same to the bit.
+  template <class Exec>
+  static void point_sweep_one_pass(const Exec& exec, const Level& lv, const field_type& b, const field_type& x,
+                                   int first) {
+    lv.op.fill_ghosts(exec, x);
+    const auto halo = local_wrap(lv, x);
+    const bool wrap_plane = lv.op.periodic(0) || lv.op.periodic(1);
+    const auto st = lv.op.stencil();
+    const int g = st.g, n2 = st.n[2];
+    const int slabs = std::max(1, std::min(static_cast<int>(exec.concurrency()), n2));
+    // The parities of half_sweep: colour c's cells have i + j + k + (c + g) even.
+    const int p_first = (first + g) & 1, p_second = (1 - first + g) & 1;
+    ColourPlane plane{st, b, x};
+    Kokkos::parallel_for(
+        "crosswind::poisson::Multigrid::gauss_seidel_one_pass", Kokkos::RangePolicy<Exec>(exec, 0, slabs),
+        crosswind::detail::on_local_copy(KOKKOS_LAMBDA(const int slab) {
+          const int ka = g + n2 * slab / slabs, kb = g + n2 * (slab + 1) / slabs;
+          for (int k = ka; k < kb; ++k) {
+            plane(k, p_first);
+            if (wrap_plane)
+              for (int j = 0; j < halo.e[1]; ++j) halo(j + k * halo.e[1]);
+            if (k - 1 > ka && k - 1 < kb - 1) plane(k - 1, p_second);
+          }
+        }));
+    lv.op.fill_ghosts(exec, x);
+    Kokkos::parallel_for(
+        "crosswind::poisson::Multigrid::gauss_seidel_one_pass_ends", Kokkos::RangePolicy<Exec>(exec, 0, slabs),
+        crosswind::detail::on_local_copy(KOKKOS_LAMBDA(const int slab) {
+          const int ka = g + n2 * slab / slabs, kb = g + n2 * (slab + 1) / slabs;
+          plane(ka, p_second);
+          if (kb - 1 > ka) plane(kb - 1, p_second);
+        }));
+  }
+
+  // The cells of one colour (parity as in half_sweep) of interior plane k, line by line.
+  struct ColourPlane {
+    stencil_type st;
+    field_type b, x;
+    KOKKOS_INLINE_FUNCTION void operator()(const int k, const int parity) const {
+      const ColourPlane l = *this;  // View pointers hoisted out of the line loop (cell_loop.hpp)
+      const int g = l.st.g, i1 = g + l.st.n[0];
+      for (int j = g; j < g + l.st.n[1]; ++j) {
+        const int a = g + ((g + j + k + parity) & 1);
+        CROSSWIND_SIMD
+        for (int i = a; i < i1; i += 2) l.x(i, j, k) = (l.st.off_diagonal(l.x, i, j, k) - l.b(i, j, k)) / l.st.diagonal(i, j, k);
+      }
+    }
+  };
+
   // Zebra line Gauss-Seidel along axis d: the lines whose two other interior indices have
   // the sum parity `colour` are solved exactly (Thomas algorithm) with their neighbours
   // held; across a periodic end of the line the ghost's current value is held too.
@@ -434,14 +512,7 @@ public:
   template <class Exec>
   void serial_smooth(const Exec& exec, const Level& lv, const field_type& b, const field_type& x, int sweeps,
                      bool reverse) const {
-    typename grid::LocalHalo<MemorySpace>::template Wrap<field_type> halo;
-    halo.f = x;
-    halo.g = lv.op.ghosts();
-    for (int d = 0; d < 3; ++d) {
-      halo.n[d] = lv.op.cells(d);
-      halo.e[d] = static_cast<int>(x.extent(d));
-      halo.periodic[d] = lv.op.periodic(d) ? 1 : 0;
-    }
+    const auto halo = local_wrap(lv, x);
     const auto st = lv.op.stencil();
     const auto cp = lv.t, dp = lv.r;
     const int line0 = lv.line[0] ? 1 : 0, line1 = lv.line[1] ? 1 : 0, line2 = lv.line[2] ? 1 : 0;

@@ -158,6 +158,35 @@ struct LineMax {
   }
 };
 
+// The three staggered components of one (j, k) line, one after the other: the lines of
+// u, v and w a stencil reads around (j, k) are then still in cache for the next component.
+template <class F0, class F1, class F2>
+struct StaggeredLineLoop {
+  F0 f0;
+  F1 f1;
+  F2 f2;
+  int n0, n1, n2;
+  KOKKOS_INLINE_FUNCTION void operator()(const int line) const {
+    const int j = line % (n1 + 1), k = line / (n1 + 1);
+    const int nu = n0 + 1, nv = n0;
+    if (j < n1 && k < n2) {
+      const F0 l0 = f0;
+      CROSSWIND_SIMD
+      for (int i = 0; i < nu; ++i) l0(i, j, k);
+    }
+    if (k < n2) {
+      const F1 l1 = f1;
+      CROSSWIND_SIMD
+      for (int i = 0; i < nv; ++i) l1(i, j, k);
+    }
+    if (j < n1) {
+      const F2 l2 = f2;
+      CROSSWIND_SIMD
+      for (int i = 0; i < nv; ++i) l2(i, j, k);
+    }
+  }
+};
+
 template <class Exec>
 Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3, Kokkos::Iterate::Left, Kokkos::Iterate::Left>> device_box(
     const Exec& exec, const CellBox& box) {
@@ -175,6 +204,27 @@ void for_each_cell(const char* label, const Exec& exec, const CellBox& box, cons
                          LineLoop<F>{f, box.lo[0], box.hi[0], box.lo[1], nj, box.lo[2]});
   } else {
     Kokkos::parallel_for(label, device_box(exec, box), f);
+  }
+}
+
+/// The three components of a staggered field set in one launch: f0(i, j, k) for the points
+/// of FaceX, [0, n0 + 1) × [0, n1) × [0, n2), f1 for FaceY, [0, n0) × [0, n1 + 1) × [0, n2),
+/// f2 for FaceZ, [0, n0) × [0, n1) × [0, n2 + 1), with n the cell counts and the indices
+/// counted from the first interior point (the functors add the ghost offset). A kernel
+/// that reads u, v and w around each point of each component (the convective and viscous
+/// terms) then streams them from memory once rather than three times. On a device, three
+/// launches (each coalesced along i). Launches on `exec`, does not fence.
+template <class Exec, class F0, class F1, class F2>
+void for_each_face_point(const char* label, const Exec& exec, const std::array<int, 3>& n, const F0& f0,
+                         const F1& f1, const F2& f2) {
+  if (n[0] <= 0 || n[1] <= 0 || n[2] <= 0) return;
+  if constexpr (is_host_exec_v<Exec>) {
+    Kokkos::parallel_for(label, Kokkos::RangePolicy<Exec>(exec, 0, (n[1] + 1) * (n[2] + 1)),
+                         StaggeredLineLoop<F0, F1, F2>{f0, f1, f2, n[0], n[1], n[2]});
+  } else {
+    Kokkos::parallel_for(label, device_box(exec, CellBox{{0, 0, 0}, {n[0] + 1, n[1], n[2]}}), f0);
+    Kokkos::parallel_for(label, device_box(exec, CellBox{{0, 0, 0}, {n[0], n[1] + 1, n[2]}}), f1);
+    Kokkos::parallel_for(label, device_box(exec, CellBox{{0, 0, 0}, {n[0], n[1], n[2] + 1}}), f2);
   }
 }
 
