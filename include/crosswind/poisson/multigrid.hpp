@@ -370,7 +370,7 @@ public:
     crosswind::detail::for_each_colour_cell(
         "crosswind::poisson::Multigrid::gauss_seidel", exec, lv.op.interior_box(), (colour + st.g) & 1,
         KOKKOS_LAMBDA(const int i, const int j, const int k) {
-          x(i, j, k) = (st.off_diagonal(x, i, j, k) - b(i, j, k)) / st.diagonal(i, j, k);
+          x(i, j, k) = st.point_update(x, b, i, j, k);
         });
   }
 
@@ -415,7 +415,7 @@ public:
     Kokkos::parallel_for(
         "crosswind::poisson::Multigrid::gauss_seidel_one_pass", Kokkos::RangePolicy<Exec>(exec, 0, slabs),
         crosswind::detail::on_local_copy(KOKKOS_LAMBDA(const int slab) {
-          const int ka = g + n2 * slab / slabs, kb = g + n2 * (slab + 1) / slabs;
+          const int ka = slab_begin(slab, slabs, g, n2), kb = slab_begin(slab + 1, slabs, g, n2);
           for (int k = ka; k < kb; ++k) {
             plane(k, p_first);
             if (wrap_plane)
@@ -427,11 +427,14 @@ public:
     Kokkos::parallel_for(
         "crosswind::poisson::Multigrid::gauss_seidel_one_pass_ends", Kokkos::RangePolicy<Exec>(exec, 0, slabs),
         crosswind::detail::on_local_copy(KOKKOS_LAMBDA(const int slab) {
-          const int ka = g + n2 * slab / slabs, kb = g + n2 * (slab + 1) / slabs;
+          const int ka = slab_begin(slab, slabs, g, n2), kb = slab_begin(slab + 1, slabs, g, n2);
           plane(ka, p_second);
           if (kb - 1 > ka) plane(kb - 1, p_second);
         }));
   }
+
+  // The first plane of slab s of the n planes from g (s = slabs: one past the last).
+  KOKKOS_INLINE_FUNCTION static int slab_begin(int s, int slabs, int g, int n) { return g + n * s / slabs; }
 
   // The cells of one colour (parity as in half_sweep) of interior plane k, line by line.
   struct ColourPlane {
@@ -443,7 +446,7 @@ public:
       for (int j = g; j < g + l.st.n[1]; ++j) {
         const int a = g + ((g + j + k + parity) & 1);
         CROSSWIND_SIMD
-        for (int i = a; i < i1; i += 2) l.x(i, j, k) = (l.st.off_diagonal(l.x, i, j, k) - l.b(i, j, k)) / l.st.diagonal(i, j, k);
+        for (int i = a; i < i1; i += 2) l.x(i, j, k) = l.st.point_update(l.x, l.b, i, j, k);
       }
     }
   };
@@ -535,7 +538,7 @@ public:
                     for (int ih = 0; ih < (st.n[0] + 1) / 2; ++ih) {
                       const int i = g + 2 * ih + ((j + k + colour) & 1);
                       if (i >= g + st.n[0]) continue;
-                      x(i, j, k) = (st.off_diagonal(x, i, j, k) - b(i, j, k)) / st.diagonal(i, j, k);
+                      x(i, j, k) = st.point_update(x, b, i, j, k);
                     }
               }
             } else {

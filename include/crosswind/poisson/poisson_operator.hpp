@@ -121,6 +121,12 @@ struct Stencil {
   KOKKOS_FORCEINLINE_FUNCTION Scalar diagonal(int i, int j, int k) const {
     return centre[0](i) + centre[1](j) + centre[2](k);
   }
+  /// The Gauss-Seidel value of cell (i, j, k): the p that satisfies row (i, j, k) of
+  /// L p = b with its neighbours held.
+  template <class View, class RhsView>
+  KOKKOS_FORCEINLINE_FUNCTION Scalar point_update(const View& p, const RhsView& b, int i, int j, int k) const {
+    return (off_diagonal(p, i, j, k) - b(i, j, k)) / diagonal(i, j, k);
+  }
   template <class View>
   KOKKOS_FORCEINLINE_FUNCTION Scalar apply_at(const View& p, int i, int j, int k) const {
     return off_diagonal(p, i, j, k) - diagonal(i, j, k) * p(i, j, k);

@@ -222,9 +222,9 @@ void for_each_face_point(const char* label, const Exec& exec, const std::array<i
     Kokkos::parallel_for(label, Kokkos::RangePolicy<Exec>(exec, 0, (n[1] + 1) * (n[2] + 1)),
                          StaggeredLineLoop<F0, F1, F2>{f0, f1, f2, n[0], n[1], n[2]});
   } else {
-    Kokkos::parallel_for(label, device_box(exec, CellBox{{0, 0, 0}, {n[0] + 1, n[1], n[2]}}), f0);
-    Kokkos::parallel_for(label, device_box(exec, CellBox{{0, 0, 0}, {n[0], n[1] + 1, n[2]}}), f1);
-    Kokkos::parallel_for(label, device_box(exec, CellBox{{0, 0, 0}, {n[0], n[1], n[2] + 1}}), f2);
+    for_each_cell(label, exec, CellBox{{0, 0, 0}, {n[0] + 1, n[1], n[2]}}, f0);
+    for_each_cell(label, exec, CellBox{{0, 0, 0}, {n[0], n[1] + 1, n[2]}}, f1);
+    for_each_cell(label, exec, CellBox{{0, 0, 0}, {n[0], n[1], n[2] + 1}}, f2);
   }
 }
 
