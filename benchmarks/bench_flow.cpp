@@ -6,6 +6,7 @@
 // STREAM-like triad's bandwidth can be read off. Items = cells. Periodic cubes.
 #include <chrono>
 #include <cmath>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -85,16 +86,53 @@ void fill_taylor_green(const cw::grid::StaggeredFields<double, Mem>& f) {
   Kokkos::deep_copy(f.w, 0.1);
 }
 
+// The scheme a benchmark runs: default-constructed, except the truck case's zoned scheme,
+// whose third-order zone is given the lower half of the cube along x.
+template <class Scheme>
+Scheme bench_scheme() {
+  return Scheme{};
+}
+
+// A periodic cube with a velocity for Scheme, its convective-term outputs and the scheme.
+template <class Scheme>
+struct ConvectionCase {
+  cw::grid::RectilinearGrid<Mem> grid;
+  cw::grid::StaggeredFields<double, Mem> f, c;
+  Scheme scheme = bench_scheme<Scheme>();
+  explicit ConvectionCase(int n) : grid(periodic_cube(n, Scheme::stencil_half_width)), f(grid), c(grid) {
+    fill_taylor_green(f);
+  }
+};
+
 // Convective term of u, v, w: reads u, v, w and writes Cu, Cv, Cw once each (48 B/cell).
 template <class Scheme>
 void BM_ConvectiveTerm(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const auto grid = periodic_cube(n, Scheme::stencil_half_width);
-  const cw::grid::StaggeredFields<double, Mem> f(grid), c(grid);
-  fill_taylor_green(f);
+  const ConvectionCase<Scheme> b(static_cast<int>(state.range(0)));
   const Exec exec;
-  timed(state, [&] { cw::flow::convective_term(exec, grid, Scheme{}, f.u, f.v, f.w, c.u, c.v, c.w); });
-  counters(state, grid.cell_count(), 48.0);
+  timed(state, [&] { cw::flow::convective_term(exec, b.grid, b.scheme, b.f.u, b.f.v, b.f.w, b.c.u, b.c.v, b.c.w); });
+  counters(state, b.grid.cell_count(), 48.0);
+}
+
+// The same kernels under each host launch, to compare them in one run: every point
+// computing its six face fluxes (for_each_face_point), or tiles computing each face flux
+// once (for_each_face_point_in_flux_form). convective_term picks one per scheme.
+template <class Scheme, bool FluxOnce>
+void BM_ConvectiveTermLaunch(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const ConvectionCase<Scheme> b(n);
+  const Exec exec;
+  const auto& f = b.f;
+  const auto k0 = cw::flow::detail::convective_term_kernel<0>(b.grid, b.scheme, f.u, f.v, f.w, b.c.u);
+  const auto k1 = cw::flow::detail::convective_term_kernel<1>(b.grid, b.scheme, f.u, f.v, f.w, b.c.v);
+  const auto k2 = cw::flow::detail::convective_term_kernel<2>(b.grid, b.scheme, f.u, f.v, f.w, b.c.w);
+  const std::array<int, 3> cells{n, n, n};
+  timed(state, [&] {
+    if constexpr (FluxOnce)
+      cw::detail::for_each_face_point_in_flux_form("bench_flux_once", exec, cells, k0, k1, k2);
+    else
+      cw::detail::for_each_face_point("bench_flux_twice", exec, cells, k0, k1, k2);
+  });
+  counters(state, b.grid.cell_count(), 48.0);
 }
 
 // Viscous term: reads u, v, w, nu_t and writes Du, Dv, Dw (56 B/cell).
@@ -233,8 +271,19 @@ void BM_LesStep(benchmark::State& state) {
 using Central2 = cw::flow::convection::Central2;
 using KK3 = cw::flow::convection::KawamuraKuwahara3;
 using Blended = cw::flow::convection::Blended<Central2, cw::flow::convection::Upwind1>;
+// The truck case's scheme (coupling::TruckGustConvection, not included here: it brings the whole case).
+using TruckZoned = cw::flow::convection::Zoned<KK3, Blended>;
 using NoModel = cw::flow::sgs::NoModel;
 using Smagorinsky = cw::flow::sgs::Smagorinsky<>;
+
+template <>
+TruckZoned bench_scheme<TruckZoned>() {
+  cw::flow::convection::Box zone;
+  zone.lo[0] = 0.0, zone.hi[0] = M_PI;
+  zone.lo[1] = zone.lo[2] = -1.0;
+  zone.hi[1] = zone.hi[2] = 2.0 * M_PI + 1.0;
+  return TruckZoned(zone, KK3{}, Blended(0.05));
+}
 
 } // namespace
 
@@ -243,6 +292,15 @@ BENCHMARK(BM_StreamTriad)->Arg(1 << 24)->UseManualTime()->Unit(benchmark::kMilli
 BENCHMARK_TEMPLATE(BM_ConvectiveTerm, Central2) CROSSWIND_SIZES;
 BENCHMARK_TEMPLATE(BM_ConvectiveTerm, KK3) CROSSWIND_SIZES;
 BENCHMARK_TEMPLATE(BM_ConvectiveTerm, Blended) CROSSWIND_SIZES;
+BENCHMARK_TEMPLATE(BM_ConvectiveTerm, TruckZoned) CROSSWIND_SIZES;
+BENCHMARK_TEMPLATE(BM_ConvectiveTermLaunch, Central2, false)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ConvectiveTermLaunch, Central2, true)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ConvectiveTermLaunch, Blended, false)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ConvectiveTermLaunch, Blended, true)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ConvectiveTermLaunch, KK3, false)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ConvectiveTermLaunch, KK3, true)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ConvectiveTermLaunch, TruckZoned, false)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_ConvectiveTermLaunch, TruckZoned, true)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ViscousTerm) CROSSWIND_SIZES;
 BENCHMARK(BM_EddyViscosity) CROSSWIND_SIZES;
 BENCHMARK(BM_Divergence) CROSSWIND_SIZES;

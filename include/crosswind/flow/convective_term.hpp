@@ -28,12 +28,15 @@
 /// wall axis that includes the two boundary faces, which the solver overwrites). The ghost
 /// layers of u, v, w must be filled before the call (halo exchange, boundary conditions);
 /// the grid needs at least Scheme::stencil_half_width of them. One launch on a host `exec` (the
-/// three components line by line, for_each_face_point), three on a device; does not fence,
-/// allocates nothing.
+/// three components line by line: for_each_face_point, or for the four-point schemes tiles
+/// that compute each face flux once, for_each_face_point_in_flux_form), three on a device;
+/// does not fence, allocates nothing.
+
+#include <array>
 
 #include <Kokkos_Core.hpp>
 
-#include <crosswind/core/detail/cell_loop.hpp>
+#include <crosswind/core/detail/flux_form_loop.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/flow/convection/convection_contract.hpp>
 #include <crosswind/grid/location.hpp>
@@ -43,7 +46,7 @@ namespace crosswind::flow {
 
 namespace detail {
 
-/// Kernel body for momentum component C (0: u, 1: v, 2: w).
+/// Kernel body for momentum component C (0: u, 1: v, 2: w), in flux form (flux_form_loop.hpp).
 template <int C, class Scheme, class FieldView, class MetricView>
 struct ConvectiveTermKernel {
   using scalar = typename FieldView::non_const_value_type;
@@ -127,18 +130,15 @@ struct ConvectiveTermKernel {
     return st.a * scheme.face_value(st);
   }
 
+  // 1 / L_D, the control volume's length along D.
   template <int D>
-  KOKKOS_FORCEINLINE_FUNCTION scalar divergence_part(const int* I) const {
-    int L[3] = {I[0], I[1], I[2]};
-    L[D] -= 1;
-    const scalar inverse_length =
-        static_cast<scalar>(D == C ? inverse_spacings(D)(I[D]) : inverse_widths(D)(I[D]));
-    return (upper_flux<D>(I) - upper_flux<D>(L)) * inverse_length;
+  KOKKOS_FORCEINLINE_FUNCTION scalar inverse_length(const int* I) const {
+    return static_cast<scalar>(D == C ? inverse_spacings(D)(I[D]) : inverse_widths(D)(I[D]));
   }
 
   KOKKOS_FORCEINLINE_FUNCTION void operator()(const int i, const int j, const int k) const {
     const int I[3] = {i + g, j + g, k + g};
-    out(I[0], I[1], I[2]) = divergence_part<0>(I) + divergence_part<1>(I) + divergence_part<2>(I);
+    out(I[0], I[1], I[2]) = crosswind::detail::flux_divergence_at(*this, I);
   }
 };
 
@@ -177,11 +177,18 @@ void convective_term(const Exec& exec, const grid::RectilinearGrid<MemorySpace>&
   CROSSWIND_REQUIRE(grid.ghosts() >= Scheme::stencil_half_width,
                     "convective_term: scheme '{}' needs {} ghost layers, the grid has {}", Scheme::name,
                     Scheme::stencil_half_width, grid.ghosts());
-  crosswind::detail::for_each_face_point("crosswind::flow::convective_term", exec,
-                                         {grid.cells(0), grid.cells(1), grid.cells(2)},
-                                         detail::convective_term_kernel<0>(grid, scheme, u, v, w, Cu),
-                                         detail::convective_term_kernel<1>(grid, scheme, u, v, w, Cv),
-                                         detail::convective_term_kernel<2>(grid, scheme, u, v, w, Cw));
+  const std::array<int, 3> n{grid.cells(0), grid.cells(1), grid.cells(2)};
+  const auto k0 = detail::convective_term_kernel<0>(grid, scheme, u, v, w, Cu);
+  const auto k1 = detail::convective_term_kernel<1>(grid, scheme, u, v, w, Cv);
+  const auto k2 = detail::convective_term_kernel<2>(grid, scheme, u, v, w, Cw);
+  // Each face flux once (host tiles) where a flux is dear enough to pay for the tile's
+  // buffers: the four-point schemes (KK3, and Zoned with it, which evaluates both of its
+  // schemes in a vector loop). The two-point ones run faster computing it from both sides
+  // (measured, docs/performance.md "One flux per face"). The result is the same to the bit.
+  if constexpr (Scheme::stencil_half_width >= 2)
+    crosswind::detail::for_each_face_point_in_flux_form("crosswind::flow::convective_term", exec, n, k0, k1, k2);
+  else
+    crosswind::detail::for_each_face_point("crosswind::flow::convective_term", exec, n, k0, k1, k2);
 }
 
 /// \brief As above, on the default execution space.

@@ -29,7 +29,7 @@
 
 #include <Kokkos_Core.hpp>
 
-#include <crosswind/core/detail/cell_loop.hpp>
+#include <crosswind/core/detail/flux_form_loop.hpp>
 #include <crosswind/core/error.hpp>
 #include <crosswind/grid/location.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
@@ -64,7 +64,7 @@ struct ViscousTermKernel {
 
   // τ_cD on the control volume's upper face along D, for the point with array index I.
   template <int D>
-  KOKKOS_FORCEINLINE_FUNCTION scalar upper_stress(const int* I) const {
+  KOKKOS_FORCEINLINE_FUNCTION scalar upper_flux(const int* I) const {
     const FieldView& q = vel(C);
     if constexpr (D == C) {
       // Cell I[C] (between faces I[C] and I[C]+1).
@@ -83,17 +83,15 @@ struct ViscousTermKernel {
     }
   }
 
+  // 1 / L_D, the control volume's length along D.
   template <int D>
-  KOKKOS_FORCEINLINE_FUNCTION scalar divergence_part(const int* I) const {
-    int L[3] = {I[0], I[1], I[2]};
-    L[D] -= 1;
-    const scalar inverse_length = D == C ? inverse_spacing(D, I[D]) : inverse_width(D, I[D]);
-    return (upper_stress<D>(I) - upper_stress<D>(L)) * inverse_length;
+  KOKKOS_FORCEINLINE_FUNCTION scalar inverse_length(const int* I) const {
+    return D == C ? inverse_spacing(D, I[D]) : inverse_width(D, I[D]);
   }
 
   KOKKOS_FORCEINLINE_FUNCTION void operator()(const int i, const int j, const int k) const {
     const int I[3] = {i + g, j + g, k + g};
-    out(I[0], I[1], I[2]) = divergence_part<0>(I) + divergence_part<1>(I) + divergence_part<2>(I);
+    out(I[0], I[1], I[2]) = crosswind::detail::flux_divergence_at(*this, I);
   }
 };
 
@@ -129,6 +127,8 @@ void viscous_term(const Exec& exec, const grid::RectilinearGrid<MemorySpace>& gr
                   const FieldView& u, const FieldView& v, const FieldView& w, const FieldView& Du,
                   const FieldView& Dv, const FieldView& Dw) {
   static_assert(FieldView::rank == 3, "viscous_term: fields are rank-3 Views");
+  // Each point computes its own six stresses (for_each_face_point): a stress is a few
+  // products, and the flux-once tiles measured no faster (docs/performance.md).
   crosswind::detail::for_each_face_point("crosswind::flow::viscous_term", exec,
                                          {grid.cells(0), grid.cells(1), grid.cells(2)},
                                          detail::viscous_term_kernel<0>(grid, nu, nu_t, u, v, w, Du),
