@@ -232,9 +232,10 @@ void BM_VCycle(benchmark::State& state) {
 // 1 line, 0 point.
 // Counters: cells, ns_per_cell_step, bytes_per_cell (all memory the solver holds in Views /
 // cells: net Kokkos allocations during its construction, tracked with the Kokkos Tools
-// allocation callbacks), poisson_iterations per step. Scalar: the solver's field type (float
-// halves bytes_per_cell and the bytes every kernel moves; 1e-6 is just above float's
-// attainable relative residual, ConjugateGradient::residual_floor).
+// allocation callbacks), poisson_iterations per step, launches_per_step (kernel launches
+// of one more step, untimed). Scalar: the solver's field type (float halves
+// bytes_per_cell and the bytes every kernel moves; 1e-6 is just above float's attainable
+// relative residual, ConjugateGradient::residual_floor).
 template <class Scheme, class Model, class Scalar = double>
 void BM_LesStep(benchmark::State& state) {
   using Solver = cw::flow::LesSolver<Scheme, Model, cw::flow::UniformInflow, Mem, Scalar>;
@@ -266,6 +267,7 @@ void BM_LesStep(benchmark::State& state) {
   state.counters["bytes_per_cell"] = static_cast<double>(bytes) / cells;
   state.counters["poisson_iterations"] = static_cast<double>(iterations) / steps;
   state.counters["ns_per_cell_step"] = seconds * 1.0e9 / (steps * cells);
+  state.counters["launches_per_step"] = static_cast<double>(cw::bench::launches_of([&] { les->step(dt); }));
 }
 
 using Central2 = cw::flow::convection::Central2;

@@ -2,6 +2,7 @@
 // The main of every crosswind benchmark executable: Kokkos is initialised here (the library
 // never does it), and the context names the crosswind version, git hash and Kokkos set-up.
 #include <chrono>
+#include <cstdint>
 #include <string>
 
 #include <Kokkos_Core.hpp>
@@ -26,6 +27,33 @@ double timed(benchmark::State& state, Body&& body) {
     total += t;
   }
   return total;
+}
+
+// The kernel launches (parallel_for, _reduce, _scan, fills included) that `body` makes,
+// counted through the Kokkos Tools callbacks; call it outside the timed loop. On a GPU each
+// launch costs a few microseconds of latency whatever its size: a floor under a small
+// grid's step that the host's timings do not show.
+inline long& launch_counter() {
+  static long n = 0;
+  return n;
+}
+template <class Body>
+long launches_of(Body&& body) {
+  namespace kt = Kokkos::Tools::Experimental;
+  void (*count)(const char*, std::uint32_t, std::uint64_t*) = [](const char*, std::uint32_t, std::uint64_t* id) {
+    *id = static_cast<std::uint64_t>(launch_counter()++);
+  };
+  Kokkos::fence();
+  launch_counter() = 0;
+  kt::set_begin_parallel_for_callback(count);
+  kt::set_begin_parallel_reduce_callback(count);
+  kt::set_begin_parallel_scan_callback(count);
+  body();
+  Kokkos::fence();
+  kt::set_begin_parallel_for_callback(nullptr);
+  kt::set_begin_parallel_reduce_callback(nullptr);
+  kt::set_begin_parallel_scan_callback(nullptr);
+  return launch_counter();
 }
 
 } // namespace crosswind::bench

@@ -5,7 +5,7 @@
 //   BM_TruckGustLesStep/<grid>/<tolerance exponent>
 // grid 0: the default (80 x 28 x 20, stretch 12); 1: the earlier default (96 x 48 x 32,
 // stretch 8). Tolerance 1e-6 (the default) or 1e-8. Counters: cells/s, ns per cell and
-// step, CG iterations per step.
+// step, CG iterations per step, kernel launches of one more step (untimed).
 #include <cmath>
 #include <string>
 
@@ -61,6 +61,7 @@ void BM_TruckGustLesStep(benchmark::State& state) {
   state.counters["cells"] = cells;
   state.counters["ns_per_cell_step"] = seconds * 1.0e9 / (steps * cells);
   state.counters["poisson_iterations"] = static_cast<double>(iterations) / steps;
+  state.counters["launches_per_step"] = static_cast<double>(cw::bench::launches_of(advance));
   state.SetLabel(fmt::format("{} x {} x {}, dt {} s", grid.cells(0), grid.cells(1), grid.cells(2), dt));
 }
 

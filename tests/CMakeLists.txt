@@ -43,6 +43,7 @@ add_subdirectory(les)
 add_subdirectory(cases)
 add_subdirectory(body)
 add_subdirectory(ibm)
+add_subdirectory(device_rules)
 # Bad input to the drivers: exit code 1 and one message (issue 6).
 if(TARGET truck_gust AND TARGET crosswind_case AND TARGET yaw_sweep)
   add_subdirectory(input)

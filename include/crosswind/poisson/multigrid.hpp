@@ -61,6 +61,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -253,15 +254,17 @@ private:
   std::array<bool, 3> choose_line_axes(const operator_type& op) const {
     if (params_.smoother == Smoother::point) return {false, false, false};
     if (params_.smoother == Smoother::line) return {true, true, true};
+    // Couplings are >= 0: the maxima start from 0, the minima from infinity.
     std::array<double, 3> max_c{}, min_c{};
+    min_c.fill(std::numeric_limits<double>::infinity());
     const auto& st = op.stencil();
     for (int d = 0; d < 3; ++d) {
       const auto lo = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), st.lo[d]);
       const auto hi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), st.hi[d]);
       for (int s = st.g; s < st.g + st.n[d]; ++s) {
         const double c = std::max(static_cast<double>(lo(s)), static_cast<double>(hi(s)));
-        max_c[d] = s == st.g ? c : std::max(max_c[d], c);
-        min_c[d] = s == st.g ? c : std::min(min_c[d], c);
+        max_c[d] = std::max(max_c[d], c);
+        min_c[d] = std::min(min_c[d], c);
       }
     }
     return line_axes(max_c, min_c, params_.line_coupling_ratio);
@@ -518,8 +521,10 @@ public:
     const auto halo = local_wrap(lv, x);
     const auto st = lv.op.stencil();
     const auto cp = lv.t, dp = lv.r;
-    const int line0 = lv.line[0] ? 1 : 0, line1 = lv.line[1] ? 1 : 0, line2 = lv.line[2] ? 1 : 0;
-    const bool point = !line0 && !line1 && !line2;
+    // A plain array, not lv.line itself: std::array's operator[] is no device function
+    // unless nvcc is given --expt-relaxed-constexpr.
+    const bool line[3] = {lv.line[0], lv.line[1], lv.line[2]};
+    const bool point = !line[0] && !line[1] && !line[2];
     Kokkos::parallel_for(
         "crosswind::poisson::Multigrid::serial_smooth", Kokkos::RangePolicy<Exec>(exec, 0, 1), KOKKOS_LAMBDA(const int) {
           auto fill = [&]() {
@@ -544,7 +549,7 @@ public:
             } else {
               for (int a = 0; a < 3; ++a) {
                 const int d = reverse ? 2 - a : a;
-                if ((d == 0 ? line0 : (d == 1 ? line1 : line2)) == 0) continue;
+                if (!line[d]) continue;
                 const int e1 = d == 0 ? 1 : 0, e2 = d == 2 ? 1 : 2;
                 for (int h = 0; h < 2; ++h) {
                   const int colour = reverse ? 1 - h : h;
