@@ -80,6 +80,22 @@ void BM_StreamTriad(benchmark::State& state) {
   counters(state, n, 24.0);
 }
 
+// The cost of a kernel launch itself: 100 launches of a kernel of range(0) trivial items,
+// one fence after them (as the step's kernels run, fenced only at its reductions);
+// reported per launch. With launches_per_step (BM_LesStep, bench_truck_gust) it bounds
+// what a small grid's step can cost at the least.
+void BM_KernelLaunch(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  Kokkos::View<double*, Mem> a("crosswind::bench::a", n);
+  constexpr int launches = 100;
+  const double seconds = timed(state, [&] {
+    for (int r = 0; r < launches; ++r)
+      Kokkos::parallel_for("crosswind::bench::launch", Kokkos::RangePolicy<Exec>(0, n),
+                           KOKKOS_LAMBDA(const int i) { a(i) += 1.0; });
+  });
+  state.counters["us_per_launch"] = seconds * 1.0e6 / (static_cast<double>(state.iterations()) * launches);
+}
+
 void fill_taylor_green(const cw::grid::StaggeredFields<double, Mem>& f) {
   Kokkos::deep_copy(f.u, 0.3);
   Kokkos::deep_copy(f.v, -0.2);
@@ -195,7 +211,8 @@ cw::poisson::MultigridPreconditioner<Mem> multigrid(const cw::grid::RectilinearG
 
 // One smoothing sweep of the V-cycle on the finest level, halo exchanges included. Point
 // (red-black): reads b and x, writes x (24 B/cell). Line (zebra, x then y then z): the same
-// once per direction (72 B/cell; the Thomas work arrays, written and read back, not counted).
+// and the level's reciprocal pivots, once per direction (96 B/cell; the Thomas work array,
+// written and read back, not counted).
 void BM_SmootherSweep(benchmark::State& state) {
   const bool line = state.range(1) != 0;
   const auto grid = periodic_cube(static_cast<int>(state.range(0)), 1);
@@ -206,7 +223,7 @@ void BM_SmootherSweep(benchmark::State& state) {
   const Exec exec;
   timed(state, [&] { mg.smooth(exec, 0, b, x, 1, false); });
   state.SetLabel(line ? "line" : "point");
-  counters(state, grid.cell_count(), line ? 72.0 : 24.0);
+  counters(state, grid.cell_count(), line ? 96.0 : 24.0);
 }
 
 // One multigrid V-cycle (the pressure preconditioner): a chain of kernels over the levels,
@@ -291,6 +308,7 @@ TruckZoned bench_scheme<TruckZoned>() {
 
 #define CROSSWIND_SIZES ->Arg(32)->Arg(64)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_StreamTriad)->Arg(1 << 24)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KernelLaunch)->Arg(1)->Arg(1024)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_ConvectiveTerm, Central2) CROSSWIND_SIZES;
 BENCHMARK_TEMPLATE(BM_ConvectiveTerm, KK3) CROSSWIND_SIZES;
 BENCHMARK_TEMPLATE(BM_ConvectiveTerm, Blended) CROSSWIND_SIZES;

@@ -10,11 +10,12 @@
 ///     another axis's (below), red-black point Gauss-Seidel where no axis does.
 ///     `Smoother::line` is zebra line Gauss-Seidel along all three: along x, then y, then z,
 ///     the lines of one colour (the parity of their two other indices) are solved exactly by
-///     the Thomas algorithm, then those of the other colour; one sweep is all the line
-///     directions. Line solves keep the smoother effective where stretching makes the cells
-///     locally anisotropic (a point smoother only damps errors along the axis with the
-///     smallest cells). `Smoother::point` is red-black point Gauss-Seidel on every level (a
-///     cell is red when i + j + k is even);
+///     the Thomas algorithm (its pivots factored once, when the preconditioner is built),
+///     then those of the other colour; one sweep is all the line directions. Line solves
+///     keep the smoother effective where stretching makes the cells locally anisotropic
+///     (a point smoother only damps errors along the axis with the smallest cells).
+///     `Smoother::point` is red-black point Gauss-Seidel on every level (a cell is red when
+///     i + j + k is even);
 ///  2. residual r_l = b_l - L_l z_l, restricted by the volume-weighted average of the
 ///     children: b_{l+1,I} = sum_{f in I} V_f r_{l,f} / V_I (so sum V b is kept, and a
 ///     singular problem stays consistent on every level);
@@ -163,7 +164,11 @@ public:
       build_transfer(fine, *levels_.back(), halve, boundary);
     }
     if (levels_.size() == 1) levels_[0]->b = grid::make_field<grid::Cell, Scalar>(grid, "poisson::mg_b_0");
-    for (auto& level : levels_) level->line = choose_line_axes(level->op);
+    for (auto& level : levels_) {
+      level->line = choose_line_axes(level->op);
+      for (int d = 0; d < 3; ++d)
+        if (level->line[d]) factor_lines(*level, d);
+    }
     int n_max = 1;
     for (int d = 0; d < 3; ++d) n_max = std::max(n_max, levels_.back()->grid.cells(d));
     coarsest_sweeps_ = params.coarsest_sweeps > 0 ? params.coarsest_sweeps : std::clamp(2 * n_max * n_max, 20, 2000);
@@ -228,7 +233,10 @@ private:
     grid_type grid;
     operator_type op;
     field_type x, b, r;  // x, b not allocated on level 0 (the caller's z, r stand in)
-    field_type t;        // line-solve work (with r, free while smoothing)
+    // The Thomas algorithm's reciprocal pivots 1/m of the lines along each line axis
+    // (factor_lines): the level's matrix is fixed, so its elimination is done once, not
+    // at every sweep; allocated for the line axes only.
+    field_type inv_pivot[3];
     field_type e, s;     // a coarse level's repeated visits: the correction and its right-hand side
     // Transfer to the next coarser level, along each axis (sized by this level's cells):
     // prolongation reads coarse cells own[s], nb[s] with weights w_own[s], w_nb[s].
@@ -245,7 +253,6 @@ private:
           x(index == 0 ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_x_" + std::to_string(index))),
           b(index == 0 ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_b_" + std::to_string(index))),
           r(grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_r_" + std::to_string(index))),
-          t(grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_t_" + std::to_string(index))),
           // Only a coarse level is visited repeatedly (allocated while cycle_index > 1).
           e(index == 0 || !repeat ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_e_" + std::to_string(index))),
           s(index == 0 || !repeat ? field_type() : grid::make_field<grid::Cell, Scalar>(g, "poisson::mg_s_" + std::to_string(index))) {}
@@ -472,9 +479,43 @@ public:
     line_sweep_lines(exec, lv, b, x, d, colour);
   }
 
-  // Line (p1, 2 h2 + parity) of the colour along d: the Thomas algorithm, cp and dp as work.
+  // The pivots of the lines along d, once per level: for each line the forward
+  // elimination's m_s = diag_s - sub_s cp_{s-1}, cp_s = sup_s / m_s, of which 1/m_s is
+  // kept (cp_s = sup_s (1/m_s) is formed again where needed, the same product).
+  static void factor_lines(Level& lv, int d) {
+    const auto st = lv.op.stencil();
+    const field_type inv = grid::make_field<grid::Cell, Scalar>(lv.grid, "poisson::mg_inv_pivot_" + std::to_string(d));
+    lv.inv_pivot[d] = inv;
+    const int e1 = d == 0 ? 1 : 0, e2 = d == 2 ? 1 : 2;  // the two other axes
+    using Exec = typename MemorySpace::execution_space;
+    Kokkos::parallel_for(
+        "crosswind::poisson::Multigrid::factor_lines",
+        Kokkos::MDRangePolicy<Exec, Kokkos::Rank<2, Kokkos::Iterate::Left, Kokkos::Iterate::Left>>({0, 0},
+                                                                                                {st.n[e1], st.n[e2]}),
+        KOKKOS_LAMBDA(const int p1, const int p2) {
+          const int g = st.g, n = st.n[d];
+          int c[3];
+          c[e1] = p1 + g;
+          c[e2] = p2 + g;
+          const Scalar* lo = st.lo[d].data();
+          const Scalar* hi = st.hi[d].data();
+          Scalar cp_prev = Scalar(0);
+          for (int s = g; s < g + n; ++s) {
+            c[d] = s;
+            const Scalar sub = s > g ? -lo[s] : Scalar(0), sup = s < g + n - 1 ? -hi[s] : Scalar(0);
+            const Scalar m = st.diagonal(c[0], c[1], c[2]) - sub * cp_prev;
+            const Scalar r = Scalar(1) / m;
+            cp_prev = sup * r;
+            inv(c[0], c[1], c[2]) = r;
+          }
+        });
+    Kokkos::fence();
+  }
+
+  // Line (p1, 2 h2 + parity) of the colour along d: the Thomas algorithm with the level's
+  // pivots, dp as work.
   KOKKOS_INLINE_FUNCTION static void solve_line(const stencil_type& st, const field_type& b,
-                                                const field_type& x, const field_type& cp, const field_type& dp, int d,
+                                                const field_type& x, const field_type& inv, const field_type& dp, int d,
                                                 int colour, int p1, int h2) {
     const int g = st.g, n = st.n[d];
     const int e1 = d == 0 ? 1 : 0, e2 = d == 2 ? 1 : 2;  // the two other axes
@@ -485,29 +526,26 @@ public:
       c[e2] = p2 + g;
       const Scalar* lo = st.lo[d].data();
       const Scalar* hi = st.hi[d].data();
-      // Forward elimination: cp = sup / m, dp = (rhs - sub dp_prev) / m.
-      Scalar cp_prev = Scalar(0), dp_prev = Scalar(0);
+      // Forward elimination: dp = (rhs - sub dp_prev) / m.
+      Scalar dp_prev = Scalar(0);
       for (int s = g; s < g + n; ++s) {
         c[d] = s;
         const int i = c[0], j = c[1], k = c[2];
         Scalar rhs = st.off_diagonal(x, i, j, k) - st.off_diagonal_along(x, i, j, k, d) - b(i, j, k);
-        const Scalar sub = s > g ? -lo[s] : Scalar(0), sup = s < g + n - 1 ? -hi[s] : Scalar(0);
+        const Scalar sub = s > g ? -lo[s] : Scalar(0);
         if (s == g && lo[s] != Scalar(0)) rhs += lo[s] * (d == 0 ? x(i - 1, j, k) : (d == 1 ? x(i, j - 1, k) : x(i, j, k - 1)));
         if (s == g + n - 1 && hi[s] != Scalar(0))
           rhs += hi[s] * (d == 0 ? x(i + 1, j, k) : (d == 1 ? x(i, j + 1, k) : x(i, j, k + 1)));
-        const Scalar m = st.diagonal(i, j, k) - sub * cp_prev;
-        const Scalar inv = Scalar(1) / m;  // one division: cp = sup / m, dp = (rhs - sub dp_prev) / m
-        cp_prev = sup * inv;
-        dp_prev = (rhs - sub * dp_prev) * inv;
-        cp(i, j, k) = cp_prev;
+        dp_prev = (rhs - sub * dp_prev) * inv(i, j, k);
         dp(i, j, k) = dp_prev;
       }
-      // Back substitution.
+      // Back substitution, cp = sup / m.
       Scalar next = Scalar(0);
       for (int s = g + n - 1; s >= g; --s) {
         c[d] = s;
         const int i = c[0], j = c[1], k = c[2];
-        next = dp(i, j, k) - cp(i, j, k) * next;
+        const Scalar sup = s < g + n - 1 ? -hi[s] : Scalar(0);
+        next = dp(i, j, k) - (sup * inv(i, j, k)) * next;
         x(i, j, k) = next;
       }
   }
@@ -520,7 +558,7 @@ public:
                      bool reverse) const {
     const auto halo = local_wrap(lv, x);
     const auto st = lv.op.stencil();
-    const auto cp = lv.t, dp = lv.r;
+    const auto inv0 = lv.inv_pivot[0], inv1 = lv.inv_pivot[1], inv2 = lv.inv_pivot[2], dp = lv.r;
     // A plain array, not lv.line itself: std::array's operator[] is no device function
     // unless nvcc is given --expt-relaxed-constexpr.
     const bool line[3] = {lv.line[0], lv.line[1], lv.line[2]};
@@ -555,7 +593,8 @@ public:
                   const int colour = reverse ? 1 - h : h;
                   fill();
                   for (int h2 = 0; h2 < (st.n[e2] + 1) / 2; ++h2)
-                    for (int p1 = 0; p1 < st.n[e1]; ++p1) solve_line(st, b, x, cp, dp, d, colour, p1, h2);
+                    for (int p1 = 0; p1 < st.n[e1]; ++p1)
+                      solve_line(st, b, x, d == 0 ? inv0 : (d == 1 ? inv1 : inv2), dp, d, colour, p1, h2);
                 }
               }
             }
@@ -568,10 +607,10 @@ public:
   static void line_sweep_lines(const Exec& exec, const Level& lv, const field_type& b, const field_type& x, int d,
                                int colour) {
     const auto st = lv.op.stencil();
-    const auto cp = lv.t, dp = lv.r;
+    const auto inv = lv.inv_pivot[d], dp = lv.r;
     const int e1 = d == 0 ? 1 : 0, e2 = d == 2 ? 1 : 2;  // the two other axes
     const int m1 = st.n[e1], m2 = (st.n[e2] + 1) / 2;
-    auto body = KOKKOS_LAMBDA(const int p1, const int h2) { solve_line(st, b, x, cp, dp, d, colour, p1, h2); };
+    auto body = KOKKOS_LAMBDA(const int p1, const int h2) { solve_line(st, b, x, inv, dp, d, colour, p1, h2); };
     if constexpr (crosswind::detail::is_host_exec_v<Exec>) {
       Kokkos::parallel_for("crosswind::poisson::Multigrid::line_gauss_seidel", Kokkos::RangePolicy<Exec>(exec, 0, m1 * m2),
                            KOKKOS_LAMBDA(const int line) { body(line % m1, line / m1); });
@@ -586,7 +625,7 @@ public:
   }
 
   // Host: the lines along x of one colour, a z plane per work item. The Thomas recurrence
-  // is sequential along a line (a division's latency per cell); the inner loop runs
+  // is sequential along a line (a multiply-add's latency per cell); the inner loop runs
   // across the plane's lines of the colour (every other y), independent recurrences that
   // the core overlaps. The same arithmetic as the line kernel, up to the order of the
   // additions of the right-hand side.
@@ -594,7 +633,7 @@ public:
   static void line_sweep_planes_x(const Exec& exec, const Level& lv, const field_type& b, const field_type& x,
                                   int colour) {
     const auto st = lv.op.stencil();
-    const auto cp = lv.t, dp = lv.r;
+    const auto inv = lv.inv_pivot[0], dp = lv.r;
     const int g = st.g, n = st.n[0], ny = st.n[1];
     Kokkos::parallel_for(
         "crosswind::poisson::Multigrid::line_gauss_seidel_planes_x", Kokkos::RangePolicy<Exec>(exec, 0, st.n[2]),
@@ -604,31 +643,26 @@ public:
           const int j0 = g + ((pk + colour) & 1);
           const Scalar* lo = st.lo[0].data();
           const Scalar* hi = st.hi[0].data();
-          const Scalar* cy = st.centre[1].data();
           const Scalar* ly = st.lo[1].data();
           const Scalar* hy = st.hi[1].data();
-          const Scalar cz = st.centre[2](k), lz = st.lo[2](k), hz = st.hi[2](k);
+          const Scalar lz = st.lo[2](k), hz = st.hi[2](k);
           for (int s = g; s < g + n; ++s) {
-            const Scalar sub = s > g ? -lo[s] : Scalar(0), sup = s < g + n - 1 ? -hi[s] : Scalar(0);
+            const Scalar sub = s > g ? -lo[s] : Scalar(0);
             const Scalar lo_end = s == g ? lo[s] : Scalar(0), hi_end = s == g + n - 1 ? hi[s] : Scalar(0);
-            const Scalar cx = st.centre[0](s);
             for (int j = j0; j < g + ny; j += 2) {
               Scalar rhs = (ly[j] != Scalar(0) ? ly[j] * x(s, j - 1, k) : Scalar(0)) + (hy[j] != Scalar(0) ? hy[j] * x(s, j + 1, k) : Scalar(0)) +
                            (lz != Scalar(0) ? lz * x(s, j, k - 1) : Scalar(0)) + (hz != Scalar(0) ? hz * x(s, j, k + 1) : Scalar(0)) - b(s, j, k);
               rhs += lo_end != Scalar(0) ? lo_end * x(s - 1, j, k) : Scalar(0);
               rhs += hi_end != Scalar(0) ? hi_end * x(s + 1, j, k) : Scalar(0);
-              const Scalar cp_prev = s > g ? cp(s - 1, j, k) : Scalar(0);
               const Scalar dp_prev = s > g ? dp(s - 1, j, k) : Scalar(0);
-              const Scalar m = (cx + cy[j] + cz) - sub * cp_prev;
-              const Scalar inv = Scalar(1) / m;
-              cp(s, j, k) = sup * inv;
-              dp(s, j, k) = (rhs - sub * dp_prev) * inv;
+              dp(s, j, k) = (rhs - sub * dp_prev) * inv(s, j, k);
             }
           }
           for (int j = j0; j < g + ny; j += 2) {
             Scalar next = Scalar(0);
             for (int s = g + n - 1; s >= g; --s) {
-              next = dp(s, j, k) - cp(s, j, k) * next;
+              const Scalar sup = s < g + n - 1 ? -hi[s] : Scalar(0);
+              next = dp(s, j, k) - (sup * inv(s, j, k)) * next;
               x(s, j, k) = next;
             }
           }
@@ -643,7 +677,7 @@ public:
                                 int colour) {
     constexpr int E = D == 1 ? 2 : 1;
     const auto st = lv.op.stencil();
-    const auto cp = lv.t, dp = lv.r;
+    const auto inv = lv.inv_pivot[D], dp = lv.r;
     const int g = st.g, n = st.n[D], nx = st.n[0];
     Kokkos::parallel_for(
         "crosswind::poisson::Multigrid::line_gauss_seidel_planes", Kokkos::RangePolicy<Exec>(exec, 0, st.n[E]),
@@ -653,18 +687,16 @@ public:
           const int i0 = g + ((pe + colour) & 1);
           const Scalar* lo = st.lo[D].data();
           const Scalar* hi = st.hi[D].data();
-          const Scalar* cx = st.centre[0].data();
           const Scalar* lx = st.lo[0].data();
           const Scalar* hx = st.hi[0].data();
-          const Scalar ce = st.centre[E](e), le = st.lo[E](e), he = st.hi[E](e);
+          const Scalar le = st.lo[E](e), he = st.hi[E](e);
           auto at = [&](const field_type& f, int i, int s, int t) -> Scalar& {
             // s along D, t along E
             return D == 1 ? f(i, s, t) : f(i, t, s);
           };
           for (int s = g; s < g + n; ++s) {
-            const Scalar sub = s > g ? -lo[s] : Scalar(0), sup = s < g + n - 1 ? -hi[s] : Scalar(0);
+            const Scalar sub = s > g ? -lo[s] : Scalar(0);
             const Scalar lo_end = s == g ? lo[s] : Scalar(0), hi_end = s == g + n - 1 ? hi[s] : Scalar(0);
-            const Scalar cd = st.centre[D](s);
             CROSSWIND_SIMD
             for (int i = i0; i < g + nx; i += 2) {
               const Scalar xm = at(x, i - 1, s, e), xp = at(x, i + 1, s, e);
@@ -674,19 +706,16 @@ public:
                            (le != Scalar(0) ? le * em : Scalar(0)) + (he != Scalar(0) ? he * ep : Scalar(0)) - at(b, i, s, e);
               rhs += lo_end != Scalar(0) ? lo_end * dm : Scalar(0);
               rhs += hi_end != Scalar(0) ? hi_end * dpl : Scalar(0);
-              const Scalar cp_prev = s > g ? at(cp, i, s - 1, e) : Scalar(0);
               const Scalar dp_prev = s > g ? at(dp, i, s - 1, e) : Scalar(0);
-              const Scalar m = (cx[i] + (D == 1 ? cd : ce) + (D == 1 ? ce : cd)) - sub * cp_prev;
-              const Scalar inv = Scalar(1) / m;
-              at(cp, i, s, e) = sup * inv;
-              at(dp, i, s, e) = (rhs - sub * dp_prev) * inv;
+              at(dp, i, s, e) = (rhs - sub * dp_prev) * at(inv, i, s, e);
             }
           }
           for (int s = g + n - 1; s >= g; --s) {
+            const Scalar sup = s < g + n - 1 ? -hi[s] : Scalar(0);
             CROSSWIND_SIMD
             for (int i = i0; i < g + nx; i += 2) {
               const Scalar next = s < g + n - 1 ? at(x, i, s + 1, e) : Scalar(0);
-              at(x, i, s, e) = at(dp, i, s, e) - at(cp, i, s, e) * next;
+              at(x, i, s, e) = at(dp, i, s, e) - (sup * at(inv, i, s, e)) * next;
             }
           }
         }));
