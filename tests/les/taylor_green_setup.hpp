@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -37,10 +38,23 @@ inline flow::LesParams params(double nu, double tol) {
   return p;
 }
 
-// [0, 2π]² × 4 cells along z (dz = dx), periodic everywhere, one ghost layer.
-inline Grid periodic_box(int n) {
-  return Grid({grid::Axis::uniform(0, two_pi, n), grid::Axis::uniform(0, two_pi, n),
-               grid::Axis::uniform(0, 4 * two_pi / n, 4)},
+// An axis over [lo, lo + L] with n cells; stretched: x(s) = lo + L (s + a sin(2π s)/(2π)),
+// a = 0.2, so the widths vary smoothly by a factor (1 + a)/(1 − a) = 1.5, and the widths at
+// the two ends match (a periodic axis continues smoothly).
+inline grid::Axis axis(double lo, double length, int n, bool stretched) {
+  if (!stretched) return grid::Axis::uniform(lo, lo + length, n);
+  std::vector<double> x(static_cast<std::size_t>(n) + 1);
+  for (int i = 0; i <= n; ++i) {
+    const double s = static_cast<double>(i) / n;
+    x[static_cast<std::size_t>(i)] = lo + length * (s + 0.2 * std::sin(2 * math::pi * s) / (2 * math::pi));
+  }
+  return grid::Axis::from_nodes(x);
+}
+
+// [0, 2π]² × 4 cells along z (dz = dx), periodic everywhere, one ghost layer; x and y
+// stretched as `axis` says when asked.
+inline Grid periodic_box(int n, bool stretched = false) {
+  return Grid({axis(0, two_pi, n, stretched), axis(0, two_pi, n, stretched), grid::Axis::uniform(0, 4 * two_pi / n, 4)},
               1, {true, true, true});
 }
 

@@ -37,18 +37,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 using TaylorGreenInflow = flow::TaylorGreen;
 using TgSolver = flow::LesSolver<flow::convection::Central2, flow::sgs::NoModel, TaylorGreenInflow>;
 
-// An axis over [lo, lo + L] with n cells; stretched: x(s) = lo + L (s + a sin(2π s)/(2π)),
-// a = 0.2, so the widths vary smoothly by a factor (1 + a)/(1 − a) = 1.5.
-grid::Axis axis(double lo, double length, int n, bool stretched) {
-  if (!stretched) return grid::Axis::uniform(lo, lo + length, n);
-  std::vector<double> x(static_cast<std::size_t>(n) + 1);
-  for (int i = 0; i <= n; ++i) {
-    const double s = static_cast<double>(i) / n;
-    x[static_cast<std::size_t>(i)] = lo + length * (s + 0.2 * std::sin(2 * math::pi * s) / (2 * math::pi));
-  }
-  return grid::Axis::from_nodes(x);
-}
-
 flow::LesParams params(double nu, double tol) {
   flow::LesParams p;
   p.nu = nu;
@@ -73,7 +61,7 @@ TgErrors taylor_green_errors(const TgSolver& s, double nu) { return test::tg::ta
 // (CFL 0.2 on the finest cell), so time and space errors both scale as h².
 TgErrors taylor_green_walls(int n, bool stretched, double nu, double tol) {
   const double length = 2.0;
-  const Grid grid({axis(0.4, length, n, stretched), axis(-0.3, length, n, stretched),
+  const Grid grid({test::tg::axis(0.4, length, n, stretched), test::tg::axis(-0.3, length, n, stretched),
                    grid::Axis::uniform(0.0, 2 * length / n, 2)},
                   1, {false, false, true});
   flow::BoxBoundary box = flow::BoxBoundary::for_grid(grid, flow::FaceKind::dirichlet);
@@ -162,7 +150,7 @@ double max_error(const PlainSolver& s, const grid::Field<double, Grid::memory_sp
 // convective terms of a parallel linear flow vanish), so it must stay to round-off.
 TEST(LesBoundaryVerification, CouetteProfileIsSteady) {
   const double U = 2.0, H = 1.0, nu = 0.05;
-  const Grid grid({grid::Axis::uniform(0, 1, 8), axis(0.0, H, 16, true), grid::Axis::uniform(0, 0.5, 4)}, 1,
+  const Grid grid({grid::Axis::uniform(0, 1, 8), test::tg::axis(0.0, H, 16, true), grid::Axis::uniform(0, 0.5, 4)}, 1,
                   {true, false, true});
   flow::BoxBoundary box = flow::BoxBoundary::for_grid(grid, flow::FaceKind::no_slip);
   box.face(1, 1).wall_velocity = {U, 0.0, 0.0};

@@ -1,11 +1,14 @@
 // Verification of the first LES time step (AB2 + SMAC, fully periodic box): spatial and
-// temporal convergence on the 2-D Taylor–Green vortex and a multi-mode flow, the
+// temporal convergence on the 2-D Taylor–Green vortex (velocity, and velocity and
+// pressure on a uniform and a smoothly stretched box) and a multi-mode flow, the
 // divergence after every step, the viscous decay rate of the kinetic energy, and the
 // kinetic-energy drift of inviscid Central2 with the time step.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -18,6 +21,8 @@
 #include <report.hpp>
 #include <test_support.hpp>
 
+#include "taylor_green_setup.hpp"
+
 using namespace crosswind;
 
 namespace {
@@ -29,13 +34,6 @@ using HostField = Kokkos::View<double***, Kokkos::LayoutLeft, Kokkos::HostSpace>
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// [0, 2π]² × 4 cells along z (dz = dx), periodic everywhere, one ghost layer.
-Grid box(int n) {
-  return Grid({grid::Axis::uniform(0, two_pi, n), grid::Axis::uniform(0, two_pi, n),
-               grid::Axis::uniform(0, 4 * two_pi / n, 4)},
-              1, {true, true, true});
 }
 
 flow::LesParams params(double nu, double tol = 1e-10) {
@@ -137,7 +135,7 @@ double run(Solver& s, double dt, double t_end, double tol, double u_over_h) {
 // -2 (2(1 - cos h)/h²) sin x cos y exactly.
 TEST(LesViscousTerm, TaylorGreenIsDiscreteLaplacian) {
   const int n = 16;
-  const Grid grid = box(n);
+  const Grid grid = test::tg::periodic_box(n);
   Solver s(grid, params(0.01));
   set_taylor_green(s);
   auto nu_t = grid::make_field<grid::Cell>(grid, "test::nu_t");
@@ -168,7 +166,7 @@ TEST(LesViscousTerm, TaylorGreenIsDiscreteLaplacian) {
 // conservation) on a periodic box.
 TEST(LesViscousTerm, VariableViscosityConservesMomentum) {
   const int n = 16;
-  const Grid grid = box(n);
+  const Grid grid = test::tg::periodic_box(n);
   Solver s(grid, params(0.01));
   set_multimode(s, n);
   auto nu_t = grid::make_field<grid::Cell>(grid, "test::nu_t");
@@ -209,7 +207,7 @@ TEST(LesVerification, TaylorGreenSpatialConvergence) {
   const double nu = 0.01, t_end = 0.5, dt = 0.025, tol = 1e-10;
   std::vector<double> err;
   for (int n : {16, 32, 64}) {
-    const Grid grid = box(n);
+    const Grid grid = test::tg::periodic_box(n);
     Solver s(grid, params(nu, tol));
     set_taylor_green(s);
     run(s, dt, t_end, tol, 1.0 / (two_pi / n));
@@ -228,6 +226,52 @@ TEST(LesVerification, TaylorGreenSpatialConvergence) {
   EXPECT_GE(o2, 1.9);
 }
 
+// The periodic vortex with velocity and pressure errors, on the uniform box and on one
+// stretched smoothly along x and y (widths varying by 1.5, taylor_green_setup.hpp), from
+// the exact initial pressure, ν = 0.01, to t = 0.5 at dt ∝ h (CFL 0.2 on the smallest
+// cell), so time and space errors both scale as h². Periodic: no boundary layers of the
+// error, so both pairs of grids must show the order.
+namespace {
+void taylor_green_periodic_convergence(bool stretched, const char* tag) {
+  const double nu = 0.01, t_end = 0.5, tol = 1e-10;
+  std::vector<test::tg::Errors> e;
+  for (int n : {16, 32, 64}) {
+    const Grid grid = test::tg::periodic_box(n, stretched);
+    test::tg::PeriodicSolver<double> s(grid, params(nu, tol));
+    test::tg::set_taylor_green(s);
+    s.set_pressure([](double x, double y, double) { return 0.25 * (std::cos(2 * x) + std::cos(2 * y)); });
+    double h_min = 1e30;
+    for (int i = 0; i < n; ++i) h_min = std::min(h_min, grid.axis(0).width(i));
+    const int steps = static_cast<int>(std::ceil(t_end / (0.2 * h_min)));
+    for (int m = 0; m < steps; ++m) {
+      check_divergence(s.step(t_end / steps), tol, 1.0 / h_min, m);
+      ASSERT_FALSE(::testing::Test::HasFatalFailure());
+    }
+    EXPECT_NEAR(s.time(), t_end, 1e-12);
+    e.push_back(test::tg::taylor_green_errors(s, nu, false));
+  }
+  const double ou1 = std::log2(e[0].velocity / e[1].velocity), ou2 = std::log2(e[1].velocity / e[2].velocity);
+  const double op1 = std::log2(e[0].pressure / e[1].pressure), op2 = std::log2(e[1].pressure / e[2].pressure);
+  std::printf("[les] periodic TG (%s): velocity %.3e %.3e %.3e orders %.3f %.3f; pressure %.3e %.3e %.3e orders %.3f %.3f\n",
+              tag, e[0].velocity, e[1].velocity, e[2].velocity, ou1, ou2, e[0].pressure, e[1].pressure, e[2].pressure,
+              op1, op2);
+  const std::string prefix = std::string("les_tg_periodic_") + tag;
+  crosswind::test::report(prefix + "_velocity_order_16_32", ou1);
+  crosswind::test::report(prefix + "_velocity_order_32_64", ou2);
+  crosswind::test::report(prefix + "_pressure_order_16_32", op1);
+  crosswind::test::report(prefix + "_pressure_order_32_64", op2);
+  EXPECT_GE(ou1, 1.9);
+  EXPECT_GE(ou2, 1.9);
+  EXPECT_GE(op1, 1.9);
+  EXPECT_GE(op2, 1.9);
+}
+} // namespace
+
+TEST(LesVerification, TaylorGreenPeriodicVelocityAndPressureUniform) { taylor_green_periodic_convergence(false, "uniform"); }
+TEST(LesVerification, TaylorGreenPeriodicVelocityAndPressureStretched) {
+  taylor_green_periodic_convergence(true, "stretched");
+}
+
 // AB2 (forward-Euler start, whose O(dt²) local error is global O(dt²) too): with the
 // solutions u_dt at dt = 0.04, 0.02, 0.01, 0.005 on the same grid (spatial error cancels),
 // the order is log2(|u_4h - u_2h| / |u_2h - u_h|), once for the three largest and once
@@ -236,7 +280,7 @@ TEST(LesVerification, TemporalOrderAB2) {
   const auto t0 = std::chrono::steady_clock::now();
   const int n = 32;
   const double nu = 0.01, t_end = 0.2, tol = 1e-12, u_over_h = 1.5 / (two_pi / n);
-  const Grid grid = box(n);
+  const Grid grid = test::tg::periodic_box(n);
   auto solve = [&](double dt) {
     Solver s(grid, params(nu, tol));
     set_multimode(s, n);
@@ -265,7 +309,7 @@ TEST(LesVerification, TemporalOrderAB2) {
 TEST(LesVerification, TaylorGreenEnergyDecay) {
   const int n = 32;
   const double nu = 0.01, t_end = 1.0, dt = 0.02, tol = 1e-10;
-  const Grid grid = box(n);
+  const Grid grid = test::tg::periodic_box(n);
   Solver s(grid, params(nu, tol));
   set_taylor_green(s);
   const double e0 = s.kinetic_energy();
@@ -288,7 +332,7 @@ TEST(LesVerification, InviscidEnergyDriftShrinksWithDt) {
   const auto t0 = std::chrono::steady_clock::now();
   const int n = 32;
   const double t_end = 0.4, tol = 1e-12, u_over_h = 1.5 / (two_pi / n);
-  const Grid grid = box(n);
+  const Grid grid = test::tg::periodic_box(n);
   std::vector<double> drift;
   for (double dt : {0.04, 0.02, 0.01}) {
     Solver s(grid, params(0.0, tol));
@@ -311,7 +355,7 @@ TEST(LesVerification, InviscidEnergyDriftShrinksWithDt) {
 // projects to a divergence-free field; the CFL helper accounts for nu + max nu_t.
 TEST(LesSolverSmoke, WaleStepsStayDivergenceFree) {
   const int n = 16;
-  const Grid grid = box(n);
+  const Grid grid = test::tg::periodic_box(n);
   flow::LesSolver<flow::convection::Central2, flow::sgs::Wale> s(grid, params(1e-3));
   const double h = two_pi / n;
   s.set_velocity([h](double x, double y, double) { return (psi(x, y + h / 2) - psi(x, y - h / 2)) / h; },
