@@ -23,12 +23,48 @@ if(CROSSWIND_REQUIRE_SERIAL_KOKKOS AND NOT Kokkos_DEVICES STREQUAL "SERIAL")
                       "'${Kokkos_DEVICES}'; run scripts/setup.sh --sanitize to build the Serial-only one "
                       "into .deps/kokkos-serial")
 endif()
+# With a CUDA Kokkos the C++ compiler must be the host compiler: Kokkos' launcher then sends
+# the translation units that use Kokkos to nvcc_wrapper and the TOML parser, which nvcc
+# cannot compile, to the host compiler (docs/architecture.md, "Host and device code").
+get_filename_component(crosswind_cxx_name "${CMAKE_CXX_COMPILER}" NAME)
+if(Kokkos_ENABLE_CUDA AND crosswind_cxx_name STREQUAL "nvcc_wrapper")
+  message(FATAL_ERROR "CMAKE_CXX_COMPILER is nvcc_wrapper: with a CUDA Kokkos, give crosswind the host compiler "
+                      "instead (e.g. -DCMAKE_CXX_COMPILER=g++-11, or the compiler nvcc_wrapper wraps); Kokkos' "
+                      "kokkos_launch_compiler compiles the kernels with nvcc_wrapper, and the TOML parser "
+                      "(crosswind_toml_parser) must be compiled by the host compiler")
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 include(cmake/crosswindKokkosFixup.cmake)
 
 configure_file(cmake/config.hpp.in "${PROJECT_BINARY_DIR}/include/crosswind/config.hpp" @ONLY)
+
+# The TOML parser (io/toml_parser.hpp, the only header that includes toml++): one translation
+# unit compiled by the host compiler, without Kokkos, as toml++ does not compile with nvcc and
+# a CUDA Kokkos sends every translation unit that links it to nvcc. The headers reach it
+# through the declarations in io/case_node.hpp.
+file(CONFIGURE OUTPUT "${PROJECT_BINARY_DIR}/src/toml_parser.cpp"
+     CONTENT "#include <crosswind/io/toml_parser.hpp>\n")
+add_library(crosswind_toml_parser STATIC "${PROJECT_BINARY_DIR}/src/toml_parser.cpp")
+add_library(crosswind::toml_parser ALIAS crosswind_toml_parser)
+set_target_properties(crosswind_toml_parser PROPERTIES EXPORT_NAME toml_parser POSITION_INDEPENDENT_CODE ON)
+target_include_directories(crosswind_toml_parser PUBLIC
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_compile_features(crosswind_toml_parser PUBLIC cxx_std_17)
+target_link_libraries(crosswind_toml_parser PUBLIC fmt::fmt PRIVATE tomlplusplus::tomlplusplus)
+if(PROJECT_IS_TOP_LEVEL)
+  target_compile_options(crosswind_toml_parser PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+if(CROSSWIND_BUILD_FUZZERS)
+  # Coverage-instrumented and sanitized as the fuzz targets are (tests/fuzz), which parse
+  # their input through it.
+  target_compile_options(crosswind_toml_parser PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                                                       -fno-sanitize-recover=all)
+  target_link_options(crosswind_toml_parser INTERFACE -fsanitize=address,undefined)
+endif()
 
 add_library(crosswind INTERFACE)
 add_library(crosswind::crosswind ALIAS crosswind)
@@ -37,11 +73,11 @@ target_include_directories(crosswind INTERFACE
   "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_compile_features(crosswind INTERFACE cxx_std_17)
-target_link_libraries(crosswind INTERFACE Kokkos::kokkos Eigen3::Eigen fmt::fmt tomlplusplus::tomlplusplus)
+target_link_libraries(crosswind INTERFACE Kokkos::kokkos Eigen3::Eigen fmt::fmt crosswind_toml_parser)
 crosswind_fix_kokkos_includes(crosswind)
 
 # Install and export: find_package(crosswind) works from this build tree and from a prefix.
-install(TARGETS crosswind EXPORT crosswindTargets)
+install(TARGETS crosswind crosswind_toml_parser EXPORT crosswindTargets)
 install(DIRECTORY include/crosswind "${PROJECT_BINARY_DIR}/include/crosswind"
         DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 install(DIRECTORY data/ DESTINATION "${CMAKE_INSTALL_DATADIR}/crosswind")
@@ -82,7 +118,18 @@ add_library(crosswind_build_flags INTERFACE)
 # branch to the library for negative arguments to set errno, which nothing here reads (the
 # SGS models' loops: Smagorinsky 2.6x, WALE 3.8x faster at 128^3; results unchanged). Host
 # compilers only: a CUDA or HIP Kokkos compiles through its own wrapper.
-target_compile_options(crosswind_build_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(Kokkos_ENABLE_CUDA)
+  # nvcc (through Kokkos' nvcc_wrapper, which hands -W options to the host compiler): no
+  # -Wpedantic, which warns on every line marker of nvcc's generated host code. A host
+  # function called from a kernel is a warning to nvcc (#20011, #20014; #20013 a constexpr
+  # host function such as std::max or std::numeric_limits) that would crash or miscompute
+  # on the GPU: here it is an error.
+  target_compile_options(crosswind_build_flags INTERFACE -Wall -Wextra
+                         "SHELL:-Xcudafe --diag_error=20011" "SHELL:-Xcudafe --diag_error=20013"
+                         "SHELL:-Xcudafe --diag_error=20014" "SHELL:-Xcudafe --display_error_number")
+else()
+  target_compile_options(crosswind_build_flags INTERFACE -Wall -Wextra -Wpedantic)
+endif()
 if(NOT Kokkos_ENABLE_CUDA AND NOT Kokkos_ENABLE_HIP)
   target_compile_options(crosswind_build_flags INTERFACE -fno-math-errno)
 endif()
@@ -101,6 +148,9 @@ if(CROSSWIND_BUILD_TESTS)
 endif()
 if(CROSSWIND_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(CROSSWIND_BUILD_TESTS AND NOT CROSSWIND_TEST_LABELS)
+  add_subdirectory(tests/tools)  # after the drivers and benchmarks whose outputs it checks
 endif()
 if(CROSSWIND_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)

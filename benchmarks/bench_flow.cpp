@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include <Kokkos_Core.hpp>
 #include <benchmark/benchmark.h>
@@ -304,6 +306,16 @@ TruckZoned bench_scheme<TruckZoned>() {
   return TruckZoned(zone, KK3{}, Blended(0.05));
 }
 
+// The full step's grids: 32^3 to 128^3, and 256^3 (16.8 M cells) where the kernels run on a
+// GPU, whose memory holds it and whose step at 128^3 is too short to show the bandwidth
+// limit; on the host 256^3 would take minutes per run for nothing 128^3 does not show.
+template <int... Smoothers>
+void les_step_grids(benchmark::internal::Benchmark* b) {
+  std::vector<std::int64_t> sizes{32, 64, 128};
+  if (!std::is_same<Mem, Kokkos::HostSpace>::value) sizes.push_back(256);
+  b->ArgsProduct({sizes, {Smoothers...}})->UseManualTime()->Unit(benchmark::kMillisecond);
+}
+
 } // namespace
 
 #define CROSSWIND_SIZES ->Arg(32)->Arg(64)->Arg(128)->UseManualTime()->Unit(benchmark::kMillisecond)
@@ -327,8 +339,8 @@ BENCHMARK(BM_Divergence) CROSSWIND_SIZES;
 BENCHMARK(BM_GradientCorrection) CROSSWIND_SIZES;
 BENCHMARK(BM_SmootherSweep)->ArgsProduct({{32, 64, 128}, {1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VCycle)->ArgsProduct({{32, 64, 128}, {1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_LesStep, Central2, NoModel)->ArgsProduct({{32, 64, 128}, {2, 1, 0}})->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_LesStep, Central2, NoModel, float)->ArgsProduct({{32, 64, 128}, {2, 1}})->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_TEMPLATE(BM_LesStep, Blended, Smagorinsky)->ArgsProduct({{32, 64, 128}, {2, 1}})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_LesStep, Central2, NoModel)->Apply(les_step_grids<2, 1, 0>);
+BENCHMARK_TEMPLATE(BM_LesStep, Central2, NoModel, float)->Apply(les_step_grids<2, 1>);
+BENCHMARK_TEMPLATE(BM_LesStep, Blended, Smagorinsky)->Apply(les_step_grids<2, 1>);
 
 CROSSWIND_BENCHMARK_MAIN()

@@ -4,10 +4,12 @@
 // slowly so every step refreshes the distances, as in the coupled run.
 //   BM_TruckGustLesStep/<grid>/<tolerance exponent>
 // grid 0: the default (80 x 28 x 20, stretch 12); 1: the earlier default (96 x 48 x 32,
-// stretch 8). Tolerance 1e-6 (the default) or 1e-8. Counters: cells/s, ns per cell and
+// stretch 8); 2: the `paper` preset (288 x 128 x 96, 3.5 M cells, dt 0.25 ms), registered
+// only where the kernels run on a GPU (on two host cores one step takes seconds). Tolerance 1e-6 (the default) or 1e-8. Counters: cells/s, ns per cell and
 // step, CG iterations per step, kernel launches of one more step (untimed).
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -25,6 +27,7 @@ namespace cw = crosswind;
 cw::coupling::TruckGustCase truck_gust_case(int grid, int tolerance_exponent) {
   cw::io::CaseConfig config(cw::coupling::default_truck_gust_toml());
   if (grid == 1) config.merge_text("[les]\ncells_x = 96\ncells_y = 48\ncells_z = 32\nstretch_ratio = 8.0\n", "bench");
+  if (grid == 2) config.merge_text(cw::coupling::truck_gust_preset("paper"), "preset paper");
   config.set(fmt::format("les.poisson_tolerance=1e-{}", tolerance_exponent));
   return cw::coupling::read_truck_gust_case(config);
 }
@@ -65,8 +68,15 @@ void BM_TruckGustLesStep(benchmark::State& state) {
   state.SetLabel(fmt::format("{} x {} x {}, dt {} s", grid.cells(0), grid.cells(1), grid.cells(2), dt));
 }
 
+void truck_gust_grids(benchmark::internal::Benchmark* b) {
+  b->Args({0, 6})->Args({0, 8})->Args({1, 6});
+  using Mem = cw::coupling::TruckGustLes<cw::motion::MovingBody>::memory_space;
+  if (!std::is_same<Mem, Kokkos::HostSpace>::value) b->Args({2, 6});
+  b->UseManualTime()->Unit(benchmark::kMillisecond);
+}
+
 } // namespace
 
-BENCHMARK(BM_TruckGustLesStep)->Args({0, 6})->Args({0, 8})->Args({1, 6})->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TruckGustLesStep)->Apply(truck_gust_grids);
 
 CROSSWIND_BENCHMARK_MAIN()

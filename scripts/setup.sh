@@ -6,6 +6,10 @@
 #                                 #   and a Serial-only Kokkos into .deps/kokkos-serial
 #   scripts/setup.sh --sanitize   # the same, but the Serial-only Kokkos is built even when
 #                                 #   the user names a Kokkos, and failing to build it fails
+#   scripts/setup.sh --cuda       # also the GPU build's toolchain: CUDA 11.8 and g++-11 from
+#                                 #   Debian's non-free and main, and Kokkos 3.4 with CUDA
+#                                 #   (+ Serial) for sm_90 (Hopper: H100, H200) into
+#                                 #   .deps/kokkos-cuda, for the `cuda` CMake preset
 #
 # Kokkos: if the user points CMake at one (Kokkos_ROOT or CMAKE_PREFIX_PATH in the
 # environment), that one is used and nothing is built. Otherwise Kokkos is built from
@@ -15,12 +19,25 @@
 # The Serial-only Kokkos in .deps/kokkos-serial is what the `sanitize` CMake preset builds
 # against (CMakePresets.json): with no OpenMP threads, AddressSanitizer and
 # UndefinedBehaviorSanitizer see one thread whose reports name the line that did it.
+#
+# --cuda: Debian 12's nvidia-cuda-toolkit (11.8) is in the non-free component, reached
+# through a private deb822 source list derived from the machine's own (the system's apt
+# configuration is read, never changed). CUDA 11.8 takes g++ <= 11, hence g++-11 as the
+# host compiler of the GPU build. Kokkos 3.4 has no Hopper option and aborts at start-up
+# when its kernels were compiled for another compute-capability major than the device's,
+# so the Kokkos library is compiled for sm_90 (NVCC_APPEND_FLAGS: nvcc keeps the last
+# -arch) and its installed CMake targets are rewritten to hand consumers -arch=sm_90
+# instead of the Ampere option's sm_80 (CROSSWIND_CUDA_ARCH=sm_80 builds for an A100).
+# The CUDA 13 of /usr/local/cuda, where a machine has one, cannot build Kokkos 3.4: it is
+# kept out of PATH here and by the preset.
 set -euo pipefail
 
 sanitize=0
+cuda=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=1 ;;
+    --cuda) cuda=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 0 ;;
     *) printf 'crosswind setup: unknown option %s (see --help)\n' "$arg" >&2; exit 2 ;;
   esac
@@ -48,6 +65,44 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
+
+# The apt options that make apt read the source lists and keep its lists and downloads in
+# the folder $1 (sources.list, sources.list.d/), into the caller's array `opts`.
+private_apt_options() {
+  opts=(-o "Dir::Etc::SourceList=$1/sources.list"
+        -o "Dir::Etc::SourceParts=$1/sources.list.d"
+        -o "Dir::State::Lists=$1/lists"
+        -o "Dir::Cache::Archives=$1/archives"
+        -o "APT::Sandbox::User=root")
+}
+
+# --- CUDA 11.8 and g++-11 (--cuda) ---------------------------------------------------
+install_cuda_toolkit() {
+  local cuda_packages=(nvidia-cuda-toolkit g++-11) need=()
+  for p in "${cuda_packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
+  done
+  [ ${#need[@]} -eq 0 ] && return 0
+  local apt_dir="$deps/apt-non-free"
+  mkdir -p "$apt_dir/lists/partial" "$apt_dir/sources.list.d" "$apt_dir/archives/partial"
+  : > "$apt_dir/sources.list"
+  # Debian's own entries, with contrib and non-free beside main; no third-party source.
+  if [ -f /etc/apt/sources.list ]; then
+    sed -n 's/^[[:space:]]*\(deb[[:space:]].*debian.*[[:space:]]main\)[[:space:]]*$/\1 contrib non-free/p' \
+      /etc/apt/sources.list >> "$apt_dir/sources.list"
+  fi
+  for f in /etc/apt/sources.list.d/*.sources; do
+    [ -f "$f" ] && grep -q '^URIs:.*debian' "$f" &&
+      sed 's/^Components:.*/Components: main contrib non-free/' "$f" > "$apt_dir/sources.list.d/$(basename "$f")"
+  done
+  local opts
+  private_apt_options "$apt_dir"
+  log "installing ${need[*]} from Debian's main and non-free (about 7 GB)"
+  "${sudo_cmd[@]}" apt-get "${opts[@]}" update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get "${opts[@]}" install -y -qq --no-install-recommends \
+    "${need[@]}" >/dev/null
+  rm -rf "$apt_dir/archives"
+}
 
 # --- Kokkos -------------------------------------------------------------------------
 has_kokkos() {
@@ -78,7 +133,14 @@ if ! has_kokkos "$serial_prefix"; then
 elif [ "$sanitize" = 1 ]; then
   log "Serial-only Kokkos already built in $serial_prefix"
 fi
-[ "$need_main" = 0 ] && [ "$need_serial" = 0 ] && exit 0
+need_cuda=0
+cuda_prefix="$deps/kokkos-cuda"
+cuda_arch=${CROSSWIND_CUDA_ARCH:-sm_90}
+if [ "$cuda" = 1 ]; then
+  install_cuda_toolkit
+  if has_kokkos "$cuda_prefix"; then log "CUDA Kokkos already built in $cuda_prefix"; else need_cuda=1; fi
+fi
+[ "$need_main" = 0 ] && [ "$need_serial" = 0 ] && [ "$need_cuda" = 0 ] && exit 0
 
 # (The steps below chain with && or return: set -e does not act inside an `if ( ... )`.)
 # Fetches and extracts packages/kokkos of Debian's trilinos source into $deps/trilinos-src/src.
@@ -98,11 +160,8 @@ fetch_kokkos_source() {
   for f in /etc/apt/sources.list.d/*.sources; do
     [ -f "$f" ] && sed 's/^Types:.*/Types: deb-src/' "$f" > "$apt_dir/sources.list.d/$(basename "$f")"
   done
-  local opts=(-o "Dir::Etc::SourceList=$apt_dir/sources.list"
-              -o "Dir::Etc::SourceParts=$apt_dir/sources.list.d"
-              -o "Dir::State::Lists=$apt_dir/lists"
-              -o "Dir::Cache::Archives=$apt_dir/archives"
-              -o "APT::Sandbox::User=root")
+  local opts
+  private_apt_options "$apt_dir"
   if ! ls "$work"/trilinos_*.orig.tar.* >/dev/null 2>&1; then
     log "fetching Debian's trilinos source package (Kokkos lives in packages/kokkos)"
     apt-get "${opts[@]}" update -qq || return 1
@@ -125,7 +184,7 @@ build_kokkos() {
   cmake -S "$work/src/packages/kokkos" -B "$work/$name" -DCMAKE_BUILD_TYPE=Release \
         -DCMAKE_INSTALL_PREFIX="$into" -DCMAKE_CXX_STANDARD=17 \
         -DCMAKE_POSITION_INDEPENDENT_CODE=ON "$@" > "$work/$name-configure.log" &&
-    cmake --build "$work/$name" -j "$(nproc)" > "$work/$name-build.log" &&
+    cmake --build "$work/$name" -j "$(nproc)" > "$work/$name-build.log" 2>&1 &&
     cmake --install "$work/$name" > "$work/$name-install.log"
 }
 
@@ -156,7 +215,31 @@ if [ "$need_serial" = 1 ]; then
   fi
 fi
 
+cuda_failed=0
+if [ "$need_cuda" = 1 ]; then
+  log "building Kokkos (CUDA for $cuda_arch + Serial) into $cuda_prefix"
+  wrapper="$deps/trilinos-src/src/packages/kokkos/bin/nvcc_wrapper"
+  # Debian's nvcc in /usr/bin comes first; the host compiler is g++-11 (CUDA 11.8 takes <= 11).
+  if [ "$fetched" = 1 ] &&
+     ( export PATH="/usr/bin:$(printf '%s' "$PATH" | tr ':' '\n' | grep -v '^/usr/local/cuda' | paste -sd:)" \
+              NVCC_WRAPPER_DEFAULT_COMPILER=g++-11 NVCC_APPEND_FLAGS="-arch=$cuda_arch" &&
+       build_kokkos "$cuda_prefix" build-cuda -DCMAKE_CXX_COMPILER="$wrapper" -DCUDA_ROOT=/usr \
+         -DKokkos_ENABLE_CUDA=ON -DKokkos_ENABLE_CUDA_LAMBDA=ON -DKokkos_ENABLE_SERIAL=ON \
+         -DKokkos_ARCH_AMPERE80=ON ); then
+    # The installed targets give consumers the Ampere option's -arch=sm_80; the library's
+    # kernels are $cuda_arch, and Kokkos 3.4 refuses a device whose major differs.
+    sed -i "s/-arch=sm_80/-arch=$cuda_arch/g" "$cuda_prefix"/lib*/cmake/Kokkos/KokkosTargets.cmake
+    sed -i "s/^default_arch=\"sm_35\"/default_arch=\"$cuda_arch\"/" "$cuda_prefix/bin/nvcc_wrapper"
+    log "CUDA Kokkos built in $cuda_prefix"
+  else
+    rm -rf "$cuda_prefix"
+    cuda_failed=1
+    log "building the CUDA Kokkos failed (logs in $deps/trilinos-src/build-cuda-*.log)"
+  fi
+fi
+
 # The source and the builds are large; the tarball stays so that a rerun needs no network.
-rm -rf "$deps/trilinos-src/build" "$deps/trilinos-src/build-serial" "$deps/trilinos-src/src"
+rm -rf "$deps/trilinos-src/build" "$deps/trilinos-src/build-serial" "$deps/trilinos-src/build-cuda" "$deps/trilinos-src/src"
 if [ "$serial_failed" = 1 ] && [ "$sanitize" = 1 ]; then exit 1; fi
+if [ "$cuda_failed" = 1 ]; then exit 1; fi
 exit 0

@@ -24,7 +24,14 @@ function(crosswind_add_test name)
   endif()
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE crosswind_test_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS "${arg_LABELS}" DISCOVERY_TIMEOUT 60)
+  # Listing the tests runs the executable, which starts Kokkos: with a CUDA Kokkos that needs
+  # a GPU, which the build machine may not have, so the list is made when ctest runs.
+  if(Kokkos_ENABLE_CUDA)
+    set(discovery PRE_TEST)
+  else()
+    set(discovery POST_BUILD)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${arg_LABELS}" DISCOVERY_TIMEOUT 60 DISCOVERY_MODE ${discovery})
 endfunction()
 
 add_subdirectory(core)

@@ -51,18 +51,6 @@ const char* usage =
     "  --checkpoint-interval T  writes a checkpoint every T simulated seconds into DIR/checkpoints\n"
     "  --restart DIR  continues the run in DIR from its newest valid checkpoints, as it was set up\n";
 
-// Presets change the run's length and the LES's resolution, never the physics
-// (docs/cases.md, "Presets", states cells, cell size at the truck and dt of each).
-std::string preset_toml(const std::string& name) {
-  if (name == "default") return "";
-  if (name == "smoke")
-    return "[run]\nduration = 6.0\noutput_interval = 0.02\n"
-           "[les]\ncells_x = 32\ncells_y = 16\ncells_z = 16\nstretch_ratio = 4.0\ndt = 0.004\nspinup = 0.2\n";
-  if (name == "paper")
-    return "[les]\ncells_x = 288\ncells_y = 128\ncells_z = 96\nstretch_ratio = 8.0\ndt = 2.5e-4\n";
-  throw cw::Error(fmt::format("--preset: unknown preset '{}' (default, smoke, paper)", name));
-}
-
 bool is_les(const std::string& variant) { return variant == "coupled" || variant == "one-way"; }
 
 struct Options : cw::examples::DriverOptions {
@@ -211,8 +199,11 @@ RunSummary run_variant(const TruckGustCase& k, const std::array<Tire, 3>& tires,
     on_output(t, a);
     progress.update(t, std::lround(t / run_params.coupling_dt), progress_detail(a, e.aero));
     const double Fd = v.driver().steering_force();
-    csv.row({t, s.X, s.Y, s.psi, s.U, s.V, s.r, s.A, e.delta, e.aero.Fw, e.aero.Mw, e.aero.beta, e.aero.Vcw, e.aero.VR,
-             Fd, e.ay, e.Fz[0], e.Fz[1], e.Fz[2], e.Fz[3], e.Fz[4], e.Fz[5]});
+    // A named vector, not a brace list in the call: nvcc 11.8 mistranslates that in a template.
+    const std::vector<double> row{t,          s.X,        s.Y,       s.psi,      s.U,     s.V,     s.r,     s.A,
+                                  e.delta,    e.aero.Fw,  e.aero.Mw, e.aero.beta, e.aero.Vcw, e.aero.VR, Fd, e.ay,
+                                  e.Fz[0],    e.Fz[1],    e.Fz[2],   e.Fz[3],    e.Fz[4], e.Fz[5]};
+    csv.row(row);
     summary.add(t, s.Y, s.psi, e.aero.Fw, e.aero.Mw);
     if (summary.driver_start < 0.0 && Fd != 0.0) summary.driver_start = t;
     // A truck turned across its path is outside what the tire data and the aerodynamic
@@ -349,7 +340,7 @@ int main(int argc, char** argv) {
       o.variants = split_list(record.setup);
       if (o.checkpoint_interval == 0.0) o.checkpoint_interval = record.checkpoint_interval;
     } else {
-      const std::string preset = preset_toml(o.preset);
+      const std::string preset = cw::coupling::truck_gust_preset(o.preset);
       if (!preset.empty()) config.merge_text(preset, "preset " + o.preset);
       if (!o.case_file.empty()) config.merge_file(o.case_file);
       for (const auto& s : o.sets) config.set(s);

@@ -74,7 +74,7 @@ struct SweepSpec {
 
 // The [sweep] table of the embedded default, appended to the truck gust case's.
 std::string sweep_default_toml() {
-  const SweepSpec d;
+  const SweepSpec d{};
   std::string angles = "[";
   for (std::size_t i = 0; i < d.beta_deg.size(); ++i) angles += (i ? ", " : "") + cw::coupling::detail::real(d.beta_deg[i]);
   angles += "]";

@@ -138,8 +138,8 @@ TEST(AeroStripTheory, PartlyExposedBodyMatchesClosedFormIntegrals) {
 // (c) Nose inside the gust, CG still outside: QuasiSteady sees still air, strip theory the
 // entry moment that turns the nose downwind.
 TEST(AeroStripTheory, EntryMomentBeforeTheCgEnters) {
-  const aero::QuasiSteadyParams p;
-  const aero::StripParams s;
+  const aero::QuasiSteadyParams p{};
+  const aero::StripParams s{};
   CrosswindBandParams bp;
   bp.x_start = 103.0;
   bp.rise_length = 0.0;
@@ -161,7 +161,7 @@ TEST(AeroStripTheory, EntryMomentBeforeTheCgEnters) {
 // (> ℓ/6 = 2 m), the tail half carries a negative density and the exit moment keeps its sign:
 // both outcomes are checked, as they are what the model says.
 TEST(AeroStripTheory, ExitMomentDependsOnTheCentreOfPressure) {
-  const aero::StripParams s;
+  const aero::StripParams s{};
   CrosswindBandParams bp;
   bp.x_start = 40.0;
   bp.rise_length = 0.0;

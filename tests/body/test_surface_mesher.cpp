@@ -159,7 +159,7 @@ double truck_volume(const body::TruckGeometry& g) {
 }
 
 TEST(SurfaceMesher, DefaultTruck) {
-  const body::TruckGeometry g;
+  const body::TruckGeometry g{};
   const body::Truck truck(g);
   const double v_exact = truck_volume(g);
   report("truck_volume_exact", v_exact);

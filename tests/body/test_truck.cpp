@@ -50,7 +50,7 @@ void expect_inside_box(const body::Truck& truck, const Vec3& lo, const Vec3& hi)
 }
 
 TEST(Truck, BoundingBoxIs12By249By38AndTheClearanceIsAsStated) {
-  const body::TruckGeometry g;
+  const body::TruckGeometry g{};
   const body::Truck truck(g);
   EXPECT_DOUBLE_EQ(g.length, 12.0);
   EXPECT_DOUBLE_EQ(g.width, 2.49);
@@ -74,7 +74,7 @@ TEST(Truck, BoundingBoxIs12By249By38AndTheClearanceIsAsStated) {
 }
 
 TEST(Truck, PartsSitWhereTheGeometrySays) {
-  const body::TruckGeometry g;
+  const body::TruckGeometry g{};
   const body::Truck truck(g);
   // The gap between the cab (to x = −2.3 m) and the container (from x = −2.8 m) above the
   // chassis block: the mid-gap point at 2.0 m height is 0.25 m from both.

@@ -19,14 +19,29 @@ Kokkos::View<int***, Kokkos::LayoutLeft, Kokkos::HostSpace> visits(const std::ar
   return host;
 }
 
+// The launches in free functions: CUDA allows no device lambda in a private member function
+// (GoogleTest's TestBody) nor inside another lambda.
+void count_box(const Counts& c, const crosswind::detail::CellBox& box) {
+  crosswind::detail::for_each_cell("crosswind::test::box", Exec(), box,
+                                   KOKKOS_LAMBDA(const int i, const int j, const int k) { c(i, j, k) += 1; });
+}
+
+void count_colour(const Counts& c, const crosswind::detail::CellBox& box, int parity) {
+  crosswind::detail::for_each_colour_cell("crosswind::test::colour", Exec(), box, parity,
+                                          KOKKOS_LAMBDA(const int i, const int j, const int k) { c(i, j, k) += 1; });
+}
+
+double sum_of_indices(const crosswind::detail::CellBox& box) {
+  return crosswind::detail::sum_cells(
+      "crosswind::test::sum", Exec(), box,
+      KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) { acc += i + 100.0 * j + 10000.0 * k; });
+}
+
 } // namespace
 
 TEST(CellLoop, ForEachCellVisitsTheBoxOnce) {
   const crosswind::detail::CellBox box{{1, 2, 0}, {6, 5, 3}};
-  const auto v = visits({7, 6, 4}, [&](const Counts& c) {
-    crosswind::detail::for_each_cell("crosswind::test::box", Exec(), box,
-                                     KOKKOS_LAMBDA(const int i, const int j, const int k) { c(i, j, k) += 1; });
-  });
+  const auto v = visits({7, 6, 4}, [&](const Counts& c) { count_box(c, box); });
   for (int k = 0; k < 4; ++k)
     for (int j = 0; j < 6; ++j)
       for (int i = 0; i < 7; ++i) {
@@ -42,11 +57,7 @@ TEST(CellLoop, ForEachColourCellVisitsOneColourOnce) {
     for (const int lo_i : {0, 1})
       for (const int parity : {0, 1}) {
         const crosswind::detail::CellBox box{{lo_i, 1, 1}, {hi_i, 4, 5}};
-        const auto v = visits({8, 5, 6}, [&](const Counts& c) {
-          crosswind::detail::for_each_colour_cell(
-              "crosswind::test::colour", Exec(), box, parity,
-              KOKKOS_LAMBDA(const int i, const int j, const int k) { c(i, j, k) += 1; });
-        });
+        const auto v = visits({8, 5, 6}, [&](const Counts& c) { count_colour(c, box, parity); });
         for (int k = 0; k < 6; ++k)
           for (int j = 0; j < 5; ++j)
             for (int i = 0; i < 8; ++i) {
@@ -60,9 +71,7 @@ TEST(CellLoop, ForEachColourCellVisitsOneColourOnce) {
 
 TEST(CellLoop, SumCellsAddsEveryCellOnce) {
   const crosswind::detail::CellBox box{{0, 0, 0}, {13, 7, 5}};
-  const double s = crosswind::detail::sum_cells(
-      "crosswind::test::sum", Exec(), box,
-      KOKKOS_LAMBDA(const int i, const int j, const int k, double& acc) { acc += i + 100.0 * j + 10000.0 * k; });
+  const double s = sum_of_indices(box);
   double expected = 0.0;
   for (int k = 0; k < 5; ++k)
     for (int j = 0; j < 7; ++j)

@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
-TEST(MathCompat, ForwardsToKokkosInsideAKernel) {
-  // The forwarding header must give the same numbers as std:: on the host, evaluated in a kernel.
+namespace {
+
+// The kernel in a free function: CUDA allows no device lambda in a private member function
+// such as GoogleTest's TestBody.
+double math_in_a_kernel() {
   double sum = 0.0;
   Kokkos::parallel_reduce(
       "crosswind::test::math", Kokkos::RangePolicy<>(0, 16),
@@ -16,6 +19,14 @@ TEST(MathCompat, ForwardsToKokkosInsideAKernel) {
                crosswind::math::max(x, 0.5) - crosswind::math::abs(-x);
       },
       sum);
+  return sum;
+}
+
+} // namespace
+
+TEST(MathCompat, ForwardsToKokkosInsideAKernel) {
+  // The forwarding header must give the same numbers as std:: on the host, evaluated in a kernel.
+  const double sum = math_in_a_kernel();
   double expected = 0.0;
   for (int i = 0; i < 16; ++i) {
     const double x = 0.1 * (i + 1);

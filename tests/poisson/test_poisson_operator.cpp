@@ -74,6 +74,15 @@ TEST(PoissonOperator, ConstantsSpanTheNullSpaceOnlyWithoutDirichletFaces) {
   EXPECT_GT(max_abs(grid, out), 1.0);
 }
 
+// to(i, j, k) -= s * from(i, j, k) over the policy's cells. A free function: CUDA allows no
+// device lambda in a private member function such as GoogleTest's TestBody.
+template <class Policy, class Field>
+void subtract(const Policy& cells, double s, const Field& from, const Field& to) {
+  Kokkos::parallel_for(
+      "crosswind::test::poisson::subtract", cells,
+      KOKKOS_LAMBDA(const int i, const int j, const int k) { to(i, j, k) -= s * from(i, j, k); });
+}
+
 TEST(PoissonOperator, ResidualIsRhsMinusL) {
   const Grid grid = stretched_grid(true, false, false);
   const poisson::PoissonOperator<> op(grid, mixed_boundary());
@@ -83,9 +92,7 @@ TEST(PoissonOperator, ResidualIsRhsMinusL) {
   op.apply(exec, phi, lphi);
   op.residual(exec, rhs, phi, r);
   Kokkos::deep_copy(expected, rhs);
-  Kokkos::parallel_for(
-      "crosswind::test::poisson::expected", op.interior(exec),
-      KOKKOS_LAMBDA(const int i, const int j, const int k) { expected(i, j, k) -= lphi(i, j, k); });
+  subtract(op.interior(exec), 1.0, lphi, expected);
   EXPECT_LT(rms_difference(grid, r, expected, false), 1e-12 * max_abs(grid, lphi));
 }
 
@@ -114,9 +121,7 @@ TEST(PoissonProjection, DivergenceOfTheCorrectionIsTheOperator) {
     projection.correct(exec, phi, s, u, v, w);
     projection.divergence(exec, u, v, w, div1);
     projection.op().apply(exec, phi, lphi);
-    Kokkos::parallel_for(
-        "crosswind::test::poisson::expected_divergence", projection.op().interior(exec),
-        KOKKOS_LAMBDA(const int i, const int j, const int k) { div0(i, j, k) -= s * lphi(i, j, k); });
+    subtract(projection.op().interior(exec), s, lphi, div0);
     EXPECT_LT(rms_difference(grid, div1, div0, false), 1e-12 * max_abs(grid, lphi)) << "periodic x: " << periodic_x;
   }
 }

@@ -154,7 +154,8 @@ public:
     s.forcing.save_state(out);
     out.put(s.frame);
     out.put(s.status);
-    for (double v : {s.Fw, s.Mw, s.raw_Fw, s.raw_Mw, s.cfl, s.offset, s.wall_yaw}) out.put(v);
+    const double loads[] = {s.Fw, s.Mw, s.raw_Fw, s.raw_Mw, s.cfl, s.offset, s.wall_yaw};  // no brace list in the
+    for (double v : loads) out.put(v);                                                    // range-for: nvcc 11.8
     out.put(s.filtered);
     out.put(s.wall_filled);
     if (s.wall_filled) {

@@ -24,7 +24,6 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include <crosswind/core/error.hpp>
 #include <crosswind/coupling/flow_case_body.hpp>
@@ -37,6 +36,7 @@
 #include <crosswind/grid/axis.hpp>
 #include <crosswind/grid/rectilinear_grid.hpp>
 #include <crosswind/io/case_config.hpp>
+#include <crosswind/io/case_node.hpp>
 #include <crosswind/io/case_schema.hpp>
 #include <crosswind/io/probes.hpp>
 #include <crosswind/io/vtk_rectilinear_writer.hpp>
@@ -302,14 +302,14 @@ inline std::string flow_toml_value(const FlowField& f) {
 }
 
 /// A point [x, y, z] of finite numbers; `where` says which element of `key` it is.
-inline Point read_point(const toml::node* n, const std::string& key, const std::string& where) {
-  const toml::array* a = n ? n->as_array() : nullptr;
+inline Point read_point(const io::CaseNode* n, const std::string& key, const std::string& where) {
+  const std::vector<io::CaseNode>* a = n ? n->as_array() : nullptr;
   if (a == nullptr || a->size() != 3) throw Error(fmt::format("case key '{}': {} must be a point [x, y, z]", key, where));
   Point p{};
   for (std::size_t i = 0; i < 3; ++i) {
-    const toml::node* e = a->get(i);
+    const io::CaseNode* e = &(*a)[i];
     if (!e->is_number()) throw Error(fmt::format("case key '{}': {} must hold numbers", key, where));
-    p[i] = io::toml_number(*e);
+    p[i] = io::node_number(*e);
     if (!std::isfinite(p[i])) throw Error(fmt::format("case key '{}': {} must be finite", key, where));
   }
   return p;
@@ -318,13 +318,14 @@ inline Point read_point(const toml::node* n, const std::string& key, const std::
 /// Reads one key. CaseConfig has already checked that the key exists and that its value is
 /// of the default's kind; arrays are checked here, element by element, from `table` (the
 /// resolved configuration: CaseConfig has no accessor for arrays of strings or of points).
-inline void read_flow_field(const io::CaseConfig& c, const toml::table& table, const FlowField& f) {
+inline void read_flow_field(const io::CaseConfig& c, const io::CaseNode& table, const FlowField& f) {
   struct Reader {
     const io::CaseConfig& c;
-    const toml::table& table;
+    const io::CaseNode& table;
     const std::string& key;
-    const toml::array& array() const {
-      const toml::array* a = table.at_path(key).as_array();
+    const std::vector<io::CaseNode>& array() const {
+      const io::CaseNode* n = table.at_path(key);
+      const std::vector<io::CaseNode>* a = n ? n->as_array() : nullptr;
       if (a == nullptr) throw Error(fmt::format("case key '{}' must be an array", key));
       return *a;
     }
@@ -332,24 +333,24 @@ inline void read_flow_field(const io::CaseConfig& c, const toml::table& table, c
     void operator()(int* x) const { *x = c.integer(key); }
     void operator()(bool* x) const { *x = c.boolean(key); }
     void operator()(std::string* x) const { *x = c.string(key); }
-    void operator()(Point* p) const { *p = read_point(table.at_path(key).node(), key, "the value"); }
+    void operator()(Point* p) const { *p = read_point(table.at_path(key), key, "the value"); }
     void operator()(std::vector<double>* v) const { *v = c.numbers(key); }
     void operator()(std::vector<std::string>* v) const {
       v->clear();
       for (const auto& e : array()) {
         if (!e.is_string()) throw Error(fmt::format("case key '{}' must hold strings only", key));
-        v->push_back(*e.value<std::string>());
+        v->push_back(e.string_value());
       }
     }
     void operator()(std::vector<Point>* v) const {
       v->clear();
-      const toml::array& a = array();
-      for (std::size_t i = 0; i < a.size(); ++i) v->push_back(read_point(a.get(i), key, fmt::format("entry {}", i)));
+      const std::vector<io::CaseNode>& a = array();
+      for (std::size_t i = 0; i < a.size(); ++i) v->push_back(read_point(&a[i], key, fmt::format("entry {}", i)));
     }
     void operator()(std::vector<int>* v) const {
       v->clear();
       for (const auto& e : array()) {
-        const std::optional<int> i = io::toml_int(e);
+        const std::optional<int> i = io::node_int(e);
         if (!i) throw Error(fmt::format("case key '{}' must hold integers only (from {} to {})", key,
                                         std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
         v->push_back(*i);
@@ -550,7 +551,7 @@ inline FlowCase read_flow_case(const io::CaseConfig& c) {
   using detail::check;
   using detail::choose;
   FlowCase k;
-  const toml::table table = toml::parse(c.dump());
+  const io::CaseNode& table = c.root();
   for (const detail::FlowField& f : detail::flow_fields(k)) detail::read_flow_field(c, table, f);
 
   k.convection = static_cast<ConvectionKind>(

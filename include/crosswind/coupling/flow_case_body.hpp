@@ -23,7 +23,6 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include <crosswind/body/box.hpp>
 #include <crosswind/body/cylinder.hpp>
@@ -34,6 +33,7 @@
 #include <crosswind/core/kokkos_compat.hpp>
 #include <crosswind/ibm/rigid_motion.hpp>
 #include <crosswind/io/case_config.hpp>
+#include <crosswind/io/case_node.hpp>
 #include <crosswind/io/probes.hpp>
 
 namespace crosswind::coupling {
@@ -162,20 +162,20 @@ inline std::vector<BodyField> body_fields(BodySpec& b) {
 }
 
 /// Reads and checks one `[[body]]` table; `where` is "body[i]", `base_dir` the case file's folder.
-inline BodySpec read_body_spec(const toml::table& t, std::size_t index, const std::string& base_dir) {
+inline BodySpec read_body_spec(const io::CaseNode& t, std::size_t index, const std::string& base_dir) {
   BodySpec b;
   std::string who = fmt::format("body[{}]", index);
   auto fail = [&](const std::string& what) { throw Error(fmt::format("{}: {}", who, what)); };
-  if (const toml::node* n = t.get("name")) {
-    if (!n->is_string()) fail(fmt::format("name must be a string, it is {}", io::toml_kind(*n)));
-    b.name = *n->value<std::string>();
+  if (const io::CaseNode* n = t.get("name")) {
+    if (!n->is_string()) fail(fmt::format("name must be a string, it is {}", io::node_kind(*n)));
+    b.name = n->string_value();
   }
   if (b.name.empty()) fail("name is required (it names body_<name>.csv)");
   who = fmt::format("body[{}] '{}'", index, b.name);
   if (!io::detail::valid_probe_name(b.name)) fail("name must be letters, digits, _ . or -");
-  if (const toml::node* n = t.get("kind")) {
-    if (!n->is_string()) fail(fmt::format("kind must be a string, it is {}", io::toml_kind(*n)));
-    b.kind_name = *n->value<std::string>();
+  if (const io::CaseNode* n = t.get("kind")) {
+    if (!n->is_string()) fail(fmt::format("kind must be a string, it is {}", io::node_kind(*n)));
+    b.kind_name = n->string_value();
   } else {
     fail("kind is required (\"sphere\", \"box\", \"cylinder\", \"truck\" or \"stl\")");
   }
@@ -189,8 +189,8 @@ inline BodySpec read_body_spec(const toml::table& t, std::size_t index, const st
   auto applies = [&](const BodyField& f) {
     return f.kinds.empty() || std::find(f.kinds.begin(), f.kinds.end(), b.kind) != f.kinds.end();
   };
-  for (const auto& [k, v] : t) {
-    const std::string key(k.str());
+  for (const io::CaseEntry& entry : t.entries()) {
+    const std::string& key = entry.key;
     if (key == "name" || key == "kind") continue;
     const BodyField* field = nullptr;
     bool other_kind = false;
@@ -209,42 +209,42 @@ inline BodySpec read_body_spec(const toml::table& t, std::size_t index, const st
       fail(fmt::format("unknown key '{}'{}", key, io::did_you_mean(key, keys)));  // as for the case's keys
     }
     struct Reader {
-      const toml::node& n;
+      const io::CaseNode& n;
       const std::string& key;
       const std::function<void(const std::string&)>& fail;
       void operator()(double* x) const {
-        if (!n.is_number()) fail(fmt::format("{} must be a number, it is {}", key, io::toml_kind(n)));
-        *x = io::toml_number(n);
+        if (!n.is_number()) fail(fmt::format("{} must be a number, it is {}", key, io::node_kind(n)));
+        *x = io::node_number(n);
         if (!std::isfinite(*x)) fail(fmt::format("{} must be finite", key));
       }
       void operator()(int* x) const {
-        const std::optional<int> i = io::toml_int(n);
+        const std::optional<int> i = io::node_int(n);
         if (!i) fail(fmt::format("{} must be an integer from {} to {}, it is {}", key, std::numeric_limits<int>::min(),
-                                 std::numeric_limits<int>::max(), io::toml_kind(n)));
+                                 std::numeric_limits<int>::max(), io::node_kind(n)));
         *x = *i;
       }
       void operator()(bool* x) const {
-        if (!n.is_boolean()) fail(fmt::format("{} must be true or false, it is {}", key, io::toml_kind(n)));
-        *x = *n.value<bool>();
+        if (!n.is_boolean()) fail(fmt::format("{} must be true or false, it is {}", key, io::node_kind(n)));
+        *x = n.boolean_value();
       }
       void operator()(std::string* x) const {
-        if (!n.is_string()) fail(fmt::format("{} must be a string, it is {}", key, io::toml_kind(n)));
-        *x = *n.value<std::string>();
+        if (!n.is_string()) fail(fmt::format("{} must be a string, it is {}", key, io::node_kind(n)));
+        *x = n.string_value();
       }
       void operator()(BodyPoint* p) const {
-        const toml::array* a = n.as_array();
+        const std::vector<io::CaseNode>* a = n.as_array();
         if (a == nullptr || a->size() != 3)
-          fail(fmt::format("{} must be a point [x, y, z], it is {}", key, io::toml_kind(n)));
+          fail(fmt::format("{} must be a point [x, y, z], it is {}", key, io::node_kind(n)));
         for (std::size_t i = 0; i < 3; ++i) {
-          const toml::node* e = a->get(i);
-          if (!e->is_number()) fail(fmt::format("{} must hold numbers, entry {} is {}", key, i, io::toml_kind(*e)));
-          (*p)[i] = io::toml_number(*e);
+          const io::CaseNode* e = &(*a)[i];
+          if (!e->is_number()) fail(fmt::format("{} must hold numbers, entry {} is {}", key, i, io::node_kind(*e)));
+          (*p)[i] = io::node_number(*e);
           if (!std::isfinite((*p)[i])) fail(fmt::format("{} must be finite", key));
         }
       }
     };
     const std::function<void(const std::string&)> f = fail;
-    std::visit(Reader{v, key, f}, field->target);
+    std::visit(Reader{entry.value, key, f}, field->target);
   }
 
   auto positive = [&](const char* key, double x) {
@@ -294,14 +294,14 @@ inline BodySpec read_body_spec(const toml::table& t, std::size_t index, const st
 
 /// \brief The `[[body]]` tables of the resolved configuration `body` (an array, maybe
 /// absent or empty), checked; errors name the body and the key.
-inline std::vector<BodySpec> read_body_specs(const toml::node* body, const std::string& base_dir) {
+inline std::vector<BodySpec> read_body_specs(const io::CaseNode* body, const std::string& base_dir) {
   std::vector<BodySpec> out;
   if (body == nullptr) return out;
-  const toml::array* a = body->as_array();
-  if (a == nullptr) throw Error(fmt::format("case key 'body' must be an array of [[body]] tables, it is {}", io::toml_kind(*body)));
+  const std::vector<io::CaseNode>* a = body->as_array();
+  if (a == nullptr) throw Error(fmt::format("case key 'body' must be an array of [[body]] tables, it is {}", io::node_kind(*body)));
   std::set<std::string> names;
   for (std::size_t i = 0; i < a->size(); ++i) {
-    const toml::table* t = a->get(i)->as_table();
+    const io::CaseNode* t = (*a)[i].is_table() ? &(*a)[i] : nullptr;
     if (t == nullptr) throw Error(fmt::format("body[{}] must be a table ([[body]])", i));
     out.push_back(detail::read_body_spec(*t, i, base_dir));
     if (!names.insert(out.back().name).second)

@@ -357,12 +357,16 @@ inline void require_readable(const char* key, const std::string& path) {
 /// The [les] keys and body.stl: the checks that need no grid.
 inline void validate_les(const TruckGustCase& k) {
   const LesSpec& l = k.les;
-  for (const auto& [key, n] : {std::pair{"les.cells_x", l.cells_x}, {"les.cells_y", l.cells_y}, {"les.cells_z", l.cells_z}})
+  // Named arrays, not brace lists in the range-for: nvcc 11.8 mistranslates those.
+  const std::pair<const char*, int> counts[] = {{"les.cells_x", l.cells_x}, {"les.cells_y", l.cells_y},
+                                                {"les.cells_z", l.cells_z}};
+  for (const auto& [key, n] : counts)
     CROSSWIND_REQUIRE(n >= 8, "{} must be >= 8 (the third-order stencil and the multigrid need them), got {}", key, n);
-  for (const auto& [key, x] : {std::pair{"les.upstream", l.upstream}, {"les.downstream", l.downstream},
-                               {"les.half_width", l.half_width}, {"les.height", l.height}, {"les.dt", l.dt},
-                               {"les.cfl_limit", l.cfl_limit}, {"les.margin", l.margin},
-                               {"les.transition", l.transition}})
+  const std::pair<const char*, double> lengths[] = {
+      {"les.upstream", l.upstream}, {"les.downstream", l.downstream}, {"les.half_width", l.half_width},
+      {"les.height", l.height},     {"les.dt", l.dt},                 {"les.cfl_limit", l.cfl_limit},
+      {"les.margin", l.margin},     {"les.transition", l.transition}};
+  for (const auto& [key, x] : lengths)
     CROSSWIND_REQUIRE(x > 0.0 && std::isfinite(x), "{} must be positive, got {}", key, x);
   CROSSWIND_REQUIRE(l.half_width > l.margin + 0.5 * k.body.width,
                     "les.half_width ({} m) must exceed half the body's width plus les.margin ({} m)", l.half_width,
@@ -452,6 +456,19 @@ inline TruckGustCase read_truck_gust_case(const io::CaseConfig& c) {
                     k.gust.x_start, k.gust.rise_length, nose, nose + 0.5 * k.gust.rise_length);
   validate_les(k);
   return k;
+}
+
+/// The TOML text of a named preset (`--preset`): presets change the run's length and the
+/// LES's resolution, never the physics (docs/cases.md, "Presets", states cells, cell size at
+/// the truck and dt of each). "default" is the embedded default itself.
+inline std::string truck_gust_preset(const std::string& name) {
+  if (name == "default") return "";
+  if (name == "smoke")
+    return "[run]\nduration = 6.0\noutput_interval = 0.02\n"
+           "[les]\ncells_x = 32\ncells_y = 16\ncells_z = 16\nstretch_ratio = 4.0\ndt = 0.004\nspinup = 0.2\n";
+  if (name == "paper")
+    return "[les]\ncells_x = 288\ncells_y = 128\ncells_z = 96\nstretch_ratio = 8.0\ndt = 2.5e-4\n";
+  throw Error(fmt::format("--preset: unknown preset '{}' (default, smoke, paper)", name));
 }
 
 } // namespace crosswind::coupling

@@ -437,20 +437,8 @@ public:
         });
   }
 
-private:
-  // Coordinates along `axis` of the points of component c (−1: cell centres), by array index.
-  typename grid_type::metric_view coordinates(int c, int axis) const {
-    return c == axis ? grid_.nodes(axis) : grid_.centres(axis);
-  }
-
-  // Extents of the padded work arrays of component c (−1: cells): the region's points plus
-  // one layer on each side, for the ±1 neighbours.
-  std::array<int, 3> padded_extent(int c) const {
-    std::array<int, 3> e{};
-    for (int d = 0; d < 3; ++d) e[d] = region_.hi[d] - region_.lo[d] + (c == d ? 1 : 0) + 2;
-    return e;
-  }
-
+  // Public only because it launches a device lambda, which CUDA does not allow in a private
+  // member function. Not part of the interface: the constructor calls it.
   void find_region() {
     const int g = grid_.ghosts();
     int lo[3], hi[3];
@@ -527,6 +515,21 @@ private:
       region_.hi[d] = std::min(hi[d], g + n - 1);
     }
   }
+
+private:
+  // Coordinates along `axis` of the points of component c (−1: cell centres), by array index.
+  typename grid_type::metric_view coordinates(int c, int axis) const {
+    return c == axis ? grid_.nodes(axis) : grid_.centres(axis);
+  }
+
+  // Extents of the padded work arrays of component c (−1: cells): the region's points plus
+  // one layer on each side, for the ±1 neighbours.
+  std::array<int, 3> padded_extent(int c) const {
+    std::array<int, 3> e{};
+    for (int d = 0; d < 3; ++d) e[d] = region_.hi[d] - region_.lo[d] + (c == d ? 1 : 0) + 2;
+    return e;
+  }
+
 
   grid_type grid_;
   Body body_;

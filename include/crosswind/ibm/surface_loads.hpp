@@ -248,12 +248,13 @@ public:
     return std::vector<double>(h.data(), h.data() + h.extent(0));
   }
 
-private:
-  // A body with no surface: only its pose's transform is used.
+  // A body with no surface: only its pose's transform is used. Public only because a device
+  // lambda captures it, and nvcc's host stub of that kernel names it from outside the class.
   struct Unit {
     KOKKOS_INLINE_FUNCTION double distance(double, double, double) const { return 0.0; }
   };
 
+private:
   grid_type grid_;
   SurfaceLoadParams params_;
   array_type geometry_;  // per triangle: centroid (3), outward normal (3), area (body frame)

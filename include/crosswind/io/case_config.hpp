@@ -18,41 +18,10 @@
 #include <system_error>
 #include <vector>
 
-#include <toml++/toml.h>
-
 #include <crosswind/core/error.hpp>
+#include <crosswind/io/case_node.hpp>
 
 namespace crosswind::io {
-
-/// The value of a number node (integer or floating point) as a double. Not `value<double>()`:
-/// toml++ gives no value for an integer beyond 2^53, which has no exact double; a case
-/// takes it rounded, as it takes a decimal literal.
-inline double toml_number(const toml::node& n) {
-  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
-  return n.as_floating_point()->get();
-}
-
-/// The value of an integer node that fits an int (the counts of a case); none otherwise, so
-/// that 2^32 + 16 cells is an error and not 16 cells.
-inline std::optional<int> toml_int(const toml::node& n) {
-  const auto* i = n.as_integer();
-  if (i == nullptr || i->get() < std::numeric_limits<int>::min() || i->get() > std::numeric_limits<int>::max())
-    return std::nullopt;
-  return static_cast<int>(i->get());
-}
-
-/// What a TOML value is, for error messages ("a table", "the number 3", …).
-inline std::string toml_kind(const toml::node& n) {
-  switch (n.type()) {
-  case toml::node_type::table: return "a table";
-  case toml::node_type::array: return "an array";
-  case toml::node_type::string: return fmt::format("the string \"{}\"", *n.value<std::string>());
-  case toml::node_type::integer: return fmt::format("the number {}", n.as_integer()->get());
-  case toml::node_type::floating_point: return fmt::format("the number {}", n.as_floating_point()->get());
-  case toml::node_type::boolean: return *n.value<bool>() ? "true" : "false";
-  default: return "a date/time";
-  }
-}
 
 /// The optimal-string-alignment (Damerau–Levenshtein) distance of two names: insertions,
 /// deletions, substitutions and swaps of two neighbouring characters each count one.
@@ -121,12 +90,11 @@ public:
     if (text.find_first_not_of(" \t\r\n") == std::string::npos)
       throw Error(fmt::format("{}: the case file is empty; give at least one key (or no case file for the defaults)",
                               path));
-    toml::table layer;
+    CaseNode layer;
     try {
-      layer = toml::parse(text, path);
-    } catch (const toml::parse_error& e) {
-      const auto& where = e.source().begin;
-      throw Error(fmt::format("{}:{}:{}: not a valid TOML case file: {}", path, where.line, where.column,
+      layer = parse_toml(text, path);
+    } catch (const TomlParseError& e) {
+      throw Error(fmt::format("{}:{}:{}: not a valid TOML case file: {}", path, e.line(), e.column(),
                               e.description()));
     }
     if (layer.empty())
@@ -140,7 +108,7 @@ public:
 
   /// Lays a TOML text (a preset) over the current values.
   void merge_text(std::string_view text, const std::string& origin) {
-    toml::table layer = parse_text(text, origin);
+    const CaseNode layer = parse_text(text, origin);
     merge(table_, layer, "", origin);
     sources_.push_back(origin);
   }
@@ -151,16 +119,16 @@ public:
     CROSSWIND_REQUIRE(eq != std::string::npos && eq > 0, "--set expects key=value, got '{}'", assignment);
     const std::string key = trim(assignment.substr(0, eq));
     const std::string value = trim(assignment.substr(eq + 1));
-    toml::table parsed;
+    CaseNode parsed;
     try {
-      parsed = toml::parse("v = " + value);
-    } catch (const toml::parse_error&) {
-      parsed = toml::table{};
-      parsed.insert("v", value);
+      parsed = parse_toml("v = " + value, "");
+    } catch (const TomlParseError&) {
+      parsed = CaseNode::make_table();
+      parsed.insert("v", CaseNode::make_string(value));
     }
     // Build a one-key layer shaped like the schema, then merge it as any other layer.
-    toml::table layer;
-    toml::table* cursor = &layer;
+    CaseNode layer;
+    CaseNode* cursor = &layer;
     std::size_t start = 0;
     for (;;) {
       const auto dot = key.find('.', start);
@@ -170,7 +138,8 @@ public:
         cursor->insert(part, *parsed.get("v"));
         break;
       }
-      cursor = cursor->insert(part, toml::table{}).first->second.as_table();
+      cursor = cursor->insert(part, CaseNode::make_table()).first;
+      if (!cursor->is_table()) cursor = nullptr;
       CROSSWIND_REQUIRE(cursor != nullptr, "--set: malformed key '{}'", key);
       start = dot + 1;
     }
@@ -178,36 +147,36 @@ public:
   }
 
   double number(const std::string& key) const {
-    const toml::node& n = node(key);
-    if (n.is_number()) return toml_number(n);
+    const CaseNode& n = node(key);
+    if (n.is_number()) return node_number(n);
     throw Error(fmt::format("case key '{}' must be a number, it is {}", key, kind(n)));
   }
   int integer(const std::string& key) const {
-    const toml::node& n = node(key);
-    if (const std::optional<int> i = toml_int(n)) return *i;
+    const CaseNode& n = node(key);
+    if (const std::optional<int> i = node_int(n)) return *i;
     if (n.is_integer())
       throw Error(fmt::format("case key '{}' must be an integer from {} to {}, it is {}", key,
                               std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), kind(n)));
     throw Error(fmt::format("case key '{}' must be an integer, it is {}", key, kind(n)));
   }
   bool boolean(const std::string& key) const {
-    const toml::node& n = node(key);
-    if (n.is_boolean()) return *n.value<bool>();
+    const CaseNode& n = node(key);
+    if (n.is_boolean()) return n.boolean_value();
     throw Error(fmt::format("case key '{}' must be true or false, it is {}", key, kind(n)));
   }
   std::string string(const std::string& key) const {
-    const toml::node& n = node(key);
-    if (n.is_string()) return *n.value<std::string>();
+    const CaseNode& n = node(key);
+    if (n.is_string()) return n.string_value();
     throw Error(fmt::format("case key '{}' must be a string, it is {}", key, kind(n)));
   }
   std::vector<double> numbers(const std::string& key) const {
-    const toml::node& n = node(key);
-    const toml::array* a = n.as_array();
+    const CaseNode& n = node(key);
+    const std::vector<CaseNode>* a = n.as_array();
     CROSSWIND_REQUIRE(a != nullptr, "case key '{}' must be an array of numbers, it is {}", key, kind(n));
     std::vector<double> out;
     for (const auto& e : *a) {
       CROSSWIND_REQUIRE(e.is_number(), "case key '{}' must hold numbers only", key);
-      out.push_back(toml_number(e));
+      out.push_back(node_number(e));
     }
     return out;
   }
@@ -227,6 +196,8 @@ public:
     dump_table(table_, "", out);
     return out;
   }
+  /// The resolved configuration: the default with every layer merged in.
+  const CaseNode& root() const { return table_; }
   const std::vector<std::string>& sources() const { return sources_; }
   const std::string& base_dir() const { return base_dir_; }
   /// Resolves relative paths against `dir` from now on (a restart reads the case from its
@@ -234,38 +205,33 @@ public:
   void set_base_dir(std::string dir) { base_dir_ = std::move(dir); }
 
 private:
-  static toml::table parse_text(std::string_view text, const std::string& origin) {
+  static CaseNode parse_text(std::string_view text, const std::string& origin) {
     try {
-      return toml::parse(text, origin);
-    } catch (const toml::parse_error& e) {
-      const auto& where = e.source().begin;
-      throw Error(fmt::format("{}:{}:{}: {}", origin, where.line, where.column, e.description()));
+      return parse_toml(text, origin);
+    } catch (const TomlParseError& e) {
+      throw Error(fmt::format("{}:{}:{}: {}", origin, e.line(), e.column(), e.description()));
     }
   }
 
-  static std::string value_text(const toml::node& n) {
-    if (n.is_floating_point()) {
-      std::string t = fmt::format("{}", *n.value<double>());
+  static std::string value_text(const CaseNode& n) {
+    if (n.is_floating()) {
+      std::string t = fmt::format("{}", n.floating_value());
       if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
       return t;
     }
-    if (n.is_integer()) return fmt::format("{}", *n.value<int64_t>());
-    if (n.is_boolean()) return *n.value<bool>() ? "true" : "false";
-    if (n.is_string()) {
-      std::ostringstream s;
-      s << *n.as_string();
-      return s.str();
-    }
-    if (const toml::array* a = n.as_array()) {
+    if (n.is_integer()) return fmt::format("{}", n.integer_value());
+    if (n.is_boolean()) return n.boolean_value() ? "true" : "false";
+    if (n.is_string()) return toml_string_text(n.string_value());
+    if (const std::vector<CaseNode>* a = n.as_array()) {
       std::string t = "[";
-      for (std::size_t i = 0; i < a->size(); ++i) t += (i ? ", " : "") + value_text(*a->get(i));
+      for (std::size_t i = 0; i < a->size(); ++i) t += (i ? ", " : "") + value_text((*a)[i]);
       return t + "]";
     }
-    if (const toml::table* t = n.as_table()) {  // an entry of an array of tables ([[body]]), inline
+    if (n.is_table()) {  // an entry of an array of tables ([[body]]), inline
       std::string text = "{";
       bool first = true;
-      for (const auto& [k, v] : *t) {
-        text += fmt::format("{}{} = {}", first ? " " : ", ", k.str(), value_text(v));
+      for (const CaseEntry& e : n.entries()) {
+        text += fmt::format("{}{} = {}", first ? " " : ", ", e.key, value_text(e.value));
         first = false;
       }
       return text + " }";
@@ -273,29 +239,29 @@ private:
     return "\"\""; // dates and times: not used in case files
   }
 
-  static void dump_table(const toml::table& t, const std::string& name, std::string& out) {
+  static void dump_table(const CaseNode& t, const std::string& name, std::string& out) {
     if (!name.empty()) out += fmt::format("\n[{}]\n", name);
-    for (const auto& [k, v] : t)
-      if (!v.is_table()) out += fmt::format("{} = {}\n", k.str(), value_text(v));
-    for (const auto& [k, v] : t)
-      if (v.is_table()) dump_table(*v.as_table(), name.empty() ? std::string(k.str()) : name + "." + std::string(k.str()), out);
+    for (const CaseEntry& e : t.entries())
+      if (!e.value.is_table()) out += fmt::format("{} = {}\n", e.key, value_text(e.value));
+    for (const CaseEntry& e : t.entries())
+      if (e.value.is_table()) dump_table(e.value, name.empty() ? e.key : name + "." + e.key, out);
   }
 
-  static std::string kind(const toml::node& n) { return toml_kind(n); }
+  static std::string kind(const CaseNode& n) { return node_kind(n); }
 
-  static bool same_kind(const toml::node& a, const toml::node& b) {
+  static bool same_kind(const CaseNode& a, const CaseNode& b) {
     if (a.is_number() && b.is_number()) return true;
-    return a.type() == b.type();
+    return a.kind() == b.kind();
   }
 
   /// Every key (leaves, dotted) and every table (dotted) of the schema.
-  static void schema_names(const toml::table& t, const std::string& prefix, std::vector<std::string>& keys,
+  static void schema_names(const CaseNode& t, const std::string& prefix, std::vector<std::string>& keys,
                            std::vector<std::string>& tables) {
-    for (const auto& [k, v] : t) {
-      const std::string name = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-      if (const toml::table* sub = v.as_table()) {
+    for (const CaseEntry& e : t.entries()) {
+      const std::string name = prefix.empty() ? e.key : prefix + "." + e.key;
+      if (e.value.is_table()) {
         tables.push_back(name);
-        schema_names(*sub, name, keys, tables);
+        schema_names(e.value, name, keys, tables);
       } else {
         keys.push_back(name);
       }
@@ -305,11 +271,11 @@ private:
   /// The suggestion for an unknown key or section `key` (dotted) met in the table `into`:
   /// the closest name of the same table, else the closest dotted name of the whole schema,
   /// else a key of that leaf name in another table.
-  std::string suggestion(const toml::table& into, const std::string& prefix, const std::string& leaf,
+  std::string suggestion(const CaseNode& into, const std::string& prefix, const std::string& leaf,
                          bool is_table) const {
     std::vector<std::string> siblings;
-    for (const auto& [k, v] : into)
-      if (v.is_table() == is_table) siblings.push_back(std::string(k.str()));
+    for (const CaseEntry& e : into.entries())
+      if (e.value.is_table() == is_table) siblings.push_back(e.key);
     const std::string near = closest_name(leaf, siblings);
     if (!near.empty()) return prefix.empty() ? near : prefix + "." + near;
     std::vector<std::string> keys, tables;
@@ -324,12 +290,14 @@ private:
     return {};
   }
 
-  void merge(toml::table& into, const toml::table& layer, const std::string& prefix, const std::string& origin) {
-    for (const auto& [k, v] : layer) {
-      const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-      toml::node* existing = into.get(k.str());
+  void merge(CaseNode& into, const CaseNode& layer, const std::string& prefix, const std::string& origin) {
+    for (const CaseEntry& entry : layer.entries()) {
+      const std::string& k = entry.key;
+      const CaseNode& v = entry.value;
+      const std::string key = prefix.empty() ? k : prefix + "." + k;
+      CaseNode* existing = into.get(k);
       if (existing == nullptr) {
-        const std::string near = suggestion(into, prefix, std::string(k.str()), v.is_table());
+        const std::string near = suggestion(into, prefix, k, v.is_table());
         if (v.is_table())
           throw Error(fmt::format("{}: unknown case section '[{}]'{}", origin, key,
                                   near.empty() ? std::string{} : fmt::format(" (did you mean '[{}]'?)", near)));
@@ -339,25 +307,24 @@ private:
       if (existing->is_table()) {
         if (!v.is_table())
           throw Error(fmt::format("{}: case key '{}' is a table ([{}]), got {}", origin, key, key, kind(v)));
-        merge(*existing->as_table(), *v.as_table(), key, origin);
+        merge(*existing, v, key, origin);
         continue;
       }
       if (!same_kind(*existing, v))
         throw Error(fmt::format("{}: case key '{}' must be like its default ({}), got {}", origin, key,
                                 kind(*existing), kind(v)));
       // An integer default (a count) must stay an integer; a real one stays real.
-      if (existing->is_integer() && v.is_floating_point())
+      if (existing->is_integer() && v.is_floating())
         throw Error(fmt::format("{}: case key '{}' must be an integer, got {}", origin, key, kind(v)));
-      if (existing->is_floating_point() && v.is_integer())
-        into.insert_or_assign(k.str(), static_cast<double>(*v.value<int64_t>()));
+      if (existing->is_floating() && v.is_integer())
+        *existing = CaseNode::make_floating(static_cast<double>(v.integer_value()), v.source());
       else
-        // A lambda may not capture a structured binding before C++20 (Clang rejects it).
-        v.visit([&into, name = k.str()](const auto& value) { into.insert_or_assign(name, value); });
+        *existing = v;
     }
   }
 
-  const toml::node& node(const std::string& key) const {
-    const toml::node* n = table_.at_path(key).node();
+  const CaseNode& node(const std::string& key) const {
+    const CaseNode* n = table_.at_path(key);
     CROSSWIND_REQUIRE(n != nullptr, "case key '{}' is not in the schema", key);
     return *n;
   }
@@ -368,7 +335,7 @@ private:
     return b == std::string::npos ? std::string{} : s.substr(b, e - b + 1);
   }
 
-  toml::table table_;
+  CaseNode table_;
   std::vector<std::string> sources_;
   std::string base_dir_ = ".";
 };

@@ -225,7 +225,10 @@ public:
     }
   }
 
-private:
+  // The level type and the members that launch kernels on it are public only because nvcc
+  // (CUDA) generates a host stub for every kernel outside the class, which must be able to
+  // name the types of the kernel's arguments and captures, and because CUDA's extended
+  // lambdas may not sit in private member functions. Not part of the interface.
   using index_view = Kokkos::View<int*, MemorySpace>;
   using weight_view = Kokkos::View<Scalar*, MemorySpace>;
 
@@ -369,9 +372,6 @@ private:
     }
   }
 
-public:
-  // The members below launch kernels; they are public only because CUDA's extended lambdas
-  // may not sit in private member functions. Not part of the interface.
   template <class Exec>
   static void half_sweep(const Exec& exec, const Level& lv, const field_type& b, const field_type& x, int colour) {
     lv.op.fill_ghosts(exec, x);

@@ -12,33 +12,45 @@
 /// that are known but absent stay 0. See data/tires/pac2002_truck_315_80R22.5.toml.
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include <crosswind/core/error.hpp>
+#include <crosswind/io/case_node.hpp>
 #include <crosswind/vehicle/tire/pac2002_params.hpp>
 
 namespace crosswind::vehicle::tire {
 
 namespace detail {
 
-inline const char* toml_type_name(toml::node_type t) {
+inline const char* pac2002_kind_name(io::CaseNodeKind t) {
   switch (t) {
-  case toml::node_type::string: return "a string";
-  case toml::node_type::boolean: return "a boolean";
-  case toml::node_type::array: return "an array";
-  case toml::node_type::table: return "a table";
-  case toml::node_type::date: return "a date";
-  case toml::node_type::time: return "a time";
-  case toml::node_type::date_time: return "a date-time";
+  case io::CaseNodeKind::string: return "a string";
+  case io::CaseNodeKind::boolean: return "a boolean";
+  case io::CaseNodeKind::array: return "an array";
+  case io::CaseNodeKind::table: return "a table";
+  case io::CaseNodeKind::date: return "a date";
+  case io::CaseNodeKind::time: return "a time";
+  case io::CaseNodeKind::date_time: return "a date-time";
   default: return "not a number";
   }
+}
+
+/// A number node as a double when the double is exact: a floating-point value, or an
+/// integer of magnitude up to 2^53 (none for a larger one, or for another kind).
+inline std::optional<double> pac2002_number(const io::CaseNode& n) {
+  constexpr std::int64_t largest_whole_double = std::int64_t{1} << 53;
+  if (n.is_floating()) return n.floating_value();
+  if (n.is_integer() && n.integer_value() >= -largest_whole_double && n.integer_value() <= largest_whole_double)
+    return static_cast<double>(n.integer_value());
+  return std::nullopt;
 }
 
 inline const Pac2002Field* find_pac2002_field(std::string_view section, std::string_view key) {
@@ -55,52 +67,44 @@ inline const Pac2002Field* find_pac2002_field(std::string_view section, std::str
 /// apply) when the file cannot be read or parsed, a key is unknown or missing, or a value is
 /// not a finite number.
 inline Pac2002Params load_pac2002(const std::string& path) {
+  std::ostringstream text;
   {
-    // toml++ reports an unreadable file as a parse error at line 0; say it plainly instead.
-    std::ifstream probe(path);
+    std::ifstream probe(path, std::ios::binary);
     CROSSWIND_REQUIRE(probe.good(), "cannot open PAC2002 tire file '{}'", path);
+    text << probe.rdbuf();  // a read error (a folder) leaves it empty: then every required key is missing
   }
-  toml::table doc;
-#if TOML_EXCEPTIONS
+  io::CaseNode doc;
   try {
-    doc = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("{}:{}:{}: not valid TOML: {}", path, e.source().begin.line, e.source().begin.column,
-                            e.description()));
+    doc = io::parse_toml(text.str(), path);
+  } catch (const io::TomlParseError& e) {
+    throw Error(fmt::format("{}:{}:{}: not valid TOML: {}", path, e.line(), e.column(), e.description()));
   }
-#else
-  toml::parse_result parsed = toml::parse_file(path);
-  if (!parsed) {
-    const auto& e = parsed.error();
-    throw Error(fmt::format("{}:{}:{}: not valid TOML: {}", path, e.source().begin.line, e.source().begin.column,
-                            e.description()));
-  }
-  doc = std::move(parsed).table();
-#endif
 
   static constexpr const char* sections[] = {"model", "dimension", "vertical", "lateral", "aligning", "scaling"};
   Pac2002Params p;
   for (const char* section : sections) {
-    const toml::node* node = doc.get(section);
+    const io::CaseNode* node = doc.get(section);
     if (node == nullptr) continue;
-    const toml::table* table = node->as_table();
+    const io::CaseNode* table = node->is_table() ? node : nullptr;
     CROSSWIND_REQUIRE(table != nullptr, "{}:{}: '{}' must be a table ([{}]), it is {}", path,
-                      node->source().begin.line, section, section, detail::toml_type_name(node->type()));
-    for (const auto& [key, value] : *table) {
-      const Pac2002Field* field = detail::find_pac2002_field(section, key.str());
+                      node->source().line, section, section, detail::pac2002_kind_name(node->kind()));
+    for (const io::CaseEntry& entry : table->entries()) {
+      const std::string& key = entry.key;
+      const io::CaseNode& value = entry.value;
+      const Pac2002Field* field = detail::find_pac2002_field(section, key);
       CROSSWIND_REQUIRE(field != nullptr, "{}:{}: unknown key '{}' in section [{}] (not a PAC2002 coefficient this "
-                        "model knows; check the spelling)", path, key.source().begin.line, key.str(), section);
-      const std::optional<double> number = value.is_number() ? value.value<double>() : std::nullopt;
+                        "model knows; check the spelling)", path, entry.key_source.line, key, section);
+      const std::optional<double> number = detail::pac2002_number(value);
       CROSSWIND_REQUIRE(number.has_value() && std::isfinite(*number),
                         "{}:{}: key '{}' in section [{}] must be a finite number, it is {}", path,
-                        value.source().begin.line, key.str(), section,
-                        number ? fmt::format("{}", *number) : std::string(detail::toml_type_name(value.type())));
+                        value.source().line, key, section,
+                        number ? fmt::format("{}", *number) : std::string(detail::pac2002_kind_name(value.kind())));
       p.*(field->member) = *number;
     }
   }
   for (const auto& f : pac2002_fields()) {
     if (f.need != Pac2002Need::required) continue;
-    const toml::node* node = doc.at_path(std::string(f.section) + "." + f.key).node();
+    const io::CaseNode* node = doc.at_path(std::string(f.section) + "." + f.key);
     CROSSWIND_REQUIRE(node != nullptr, "{}: missing required key '{}' in section [{}]", path, f.key, f.section);
   }
   return p;
