@@ -111,15 +111,13 @@ public:
   const CaseEntry* get_entry(std::string_view key) const;
   /// Adds `key` to a table unless it is there; the node under `key` and whether it was added.
   std::pair<CaseNode*, bool> insert(std::string key, CaseNode value, SourcePosition key_at = {});
-  /// Sets `key` of a table to `value`, adding it when absent.
-  CaseNode& insert_or_assign(std::string key, CaseNode value, SourcePosition key_at = {});
 
-  /// The node at `path` below this one, as tomlplusplus's `at_path`: keys separated by '.', "[n]"
-  /// indexes an array ("body[0].name"), "a..b" names the empty key between the dots;
-  /// nullptr when any part is missing.
+  /// The node at the dotted key `path` below this one ("les.cells_x": table keys separated by
+  /// '.', as the schema names them); nullptr when any part is missing or not a table.
   const CaseNode* at_path(std::string_view path) const;
 
 private:
+  static CaseNode make(Kind kind, SourcePosition at);
   std::vector<CaseEntry>::const_iterator lower_bound(std::string_view key) const;
 
   Kind kind_ = Kind::table;
@@ -139,51 +137,37 @@ struct CaseEntry {
   CaseNode value;
 };
 
-inline CaseNode CaseNode::make_table(SourcePosition at) {
-  CaseNode n;
-  n.source_ = at;
-  return n;
-}
-inline CaseNode CaseNode::make_array(SourcePosition at) {
-  CaseNode n;
-  n.kind_ = Kind::array;
-  n.source_ = at;
-  return n;
-}
-inline CaseNode CaseNode::make_string(std::string value, SourcePosition at) {
-  CaseNode n;
-  n.kind_ = Kind::string;
-  n.string_ = std::move(value);
-  n.source_ = at;
-  return n;
-}
-inline CaseNode CaseNode::make_integer(std::int64_t value, SourcePosition at) {
-  CaseNode n;
-  n.kind_ = Kind::integer;
-  n.integer_ = value;
-  n.source_ = at;
-  return n;
-}
-inline CaseNode CaseNode::make_floating(double value, SourcePosition at) {
-  CaseNode n;
-  n.kind_ = Kind::floating;
-  n.floating_ = value;
-  n.source_ = at;
-  return n;
-}
-inline CaseNode CaseNode::make_boolean(bool value, SourcePosition at) {
-  CaseNode n;
-  n.kind_ = Kind::boolean;
-  n.boolean_ = value;
-  n.source_ = at;
-  return n;
-}
-inline CaseNode CaseNode::make_date_time(Kind kind, SourcePosition at) {
-  CROSSWIND_ASSERT(kind == Kind::date || kind == Kind::time || kind == Kind::date_time);
+inline CaseNode CaseNode::make(Kind kind, SourcePosition at) {
   CaseNode n;
   n.kind_ = kind;
   n.source_ = at;
   return n;
+}
+inline CaseNode CaseNode::make_table(SourcePosition at) { return make(Kind::table, at); }
+inline CaseNode CaseNode::make_array(SourcePosition at) { return make(Kind::array, at); }
+inline CaseNode CaseNode::make_string(std::string value, SourcePosition at) {
+  CaseNode n = make(Kind::string, at);
+  n.string_ = std::move(value);
+  return n;
+}
+inline CaseNode CaseNode::make_integer(std::int64_t value, SourcePosition at) {
+  CaseNode n = make(Kind::integer, at);
+  n.integer_ = value;
+  return n;
+}
+inline CaseNode CaseNode::make_floating(double value, SourcePosition at) {
+  CaseNode n = make(Kind::floating, at);
+  n.floating_ = value;
+  return n;
+}
+inline CaseNode CaseNode::make_boolean(bool value, SourcePosition at) {
+  CaseNode n = make(Kind::boolean, at);
+  n.boolean_ = value;
+  return n;
+}
+inline CaseNode CaseNode::make_date_time(Kind kind, SourcePosition at) {
+  CROSSWIND_ASSERT(kind == Kind::date || kind == Kind::time || kind == Kind::date_time);
+  return make(kind, at);
 }
 
 inline bool CaseNode::empty() const { return is_table() ? entries_.empty() : is_array() ? elements_.empty() : false; }
@@ -213,97 +197,14 @@ inline std::pair<CaseNode*, bool> CaseNode::insert(std::string key, CaseNode val
   const auto added = entries_.insert(at, CaseEntry{std::move(key), key_at, std::move(value)});
   return {&added->value, true};
 }
-inline CaseNode& CaseNode::insert_or_assign(std::string key, CaseNode value, SourcePosition key_at) {
-  CROSSWIND_ASSERT(is_table());
-  const auto at = entries_.begin() + (lower_bound(key) - entries_.cbegin());
-  if (at != entries_.end() && at->key == key) {
-    at->value = std::move(value);
-    return at->value;
-  }
-  return entries_.insert(at, CaseEntry{std::move(key), key_at, std::move(value)})->value;
-}
-
 inline const CaseNode* CaseNode::at_path(std::string_view path) const {
-  // tomlplusplus 3.3's parse_path and at_path (impl/at_path.inl), rule for rule.
-  if (!is_table() && !is_array()) return nullptr;
-  if (empty()) return nullptr;
   const CaseNode* current = this;
-  auto on_key = [&current](std::string_view key) {
-    current = current->get(key);
-    return current != nullptr;
-  };
-  auto on_index = [&current](std::size_t index) {
-    const std::vector<CaseNode>* a = current->as_array();
-    current = a != nullptr && index < a->size() ? &(*a)[index] : nullptr;
-    return current != nullptr;
-  };
-  if (path.empty()) return on_key("") ? current : nullptr;
-
-  const std::size_t end = path.size();
-  std::size_t pos = 0;
-  bool prev_was_index = false;
-  bool prev_was_dot = true;  // the invisible dot before the first key
-  while (pos < end) {
-    if (path[pos] == '[') {
-      // An index: blanks, digits, then ']' (optional at the end, before '.' or '[').
-      std::size_t first = pos + 1;
-      for (;; ++first) {
-        if (first >= end) return nullptr;
-        const char c = path[first];
-        if (c >= '0' && c <= '9') break;
-        if (c != ' ' && c != '\t') return nullptr;
-      }
-      std::size_t last = first + 1;
-      for (; last < end; ++last) {
-        const char c = path[last];
-        if (c >= '0' && c <= '9') continue;
-        if (c == ']' || c == ' ' || c == '\t' || c == '.' || c == '[') break;
-        return nullptr;
-      }
-      for (pos = last; pos < end;) {
-        const char c = path[pos];
-        if (c == ']') {
-          ++pos;
-          break;
-        }
-        if (c == '.' || c == '[') break;
-        if (c != ' ' && c != '\t') return nullptr;
-        ++pos;
-      }
-      std::size_t index = 0;
-      for (std::size_t i = first; i < last; ++i) {
-        const auto digit = static_cast<std::size_t>(path[i] - '0');
-        if (index > (std::numeric_limits<std::size_t>::max() - digit) / 10) return nullptr;
-        index = index * 10 + digit;
-      }
-      prev_was_dot = false;
-      prev_was_index = true;
-      if (!on_index(index)) return nullptr;
-    } else if (path[pos] == '.') {
-      if (prev_was_dot && !on_key("")) return nullptr;
-      ++pos;
-      prev_was_dot = true;
-      prev_was_index = false;
-    } else if (path[pos] == ']') {
-      return nullptr;
-    } else {
-      const std::size_t stop = std::min(path.find_first_of(".[]", pos + 1), end);
-      const std::string_view key = path.substr(pos, stop - pos);
-      pos = stop;
-      // Blanks between an index and the next '.' or '[' are allowed; anything else is not.
-      if (prev_was_index) {
-        if (key.find_first_not_of(" \t") != std::string_view::npos) return nullptr;
-        prev_was_dot = false;
-        prev_was_index = false;
-        continue;
-      }
-      prev_was_dot = false;
-      prev_was_index = false;
-      if (!on_key(key)) return nullptr;
-    }
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = path.find('.', start);
+    current = current->get(path.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
+    if (current == nullptr || dot == std::string_view::npos) return current;
+    start = dot + 1;
   }
-  if (prev_was_dot && !on_key("")) return nullptr;
-  return current;
 }
 
 /// The value of a number node (integer or floating point) as a double; an integer beyond

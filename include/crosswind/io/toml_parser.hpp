@@ -37,7 +37,7 @@ inline CaseNode from_toml(const toml::node& n) {
   case toml::node_type::table: {
     CaseNode t = CaseNode::make_table(at);
     for (const auto& entry : *n.as_table())
-      t.insert_or_assign(std::string(entry.first.str()), from_toml(entry.second), toml_position(entry.first.source()));
+      t.insert(std::string(entry.first.str()), from_toml(entry.second), toml_position(entry.first.source()));  // keys are unique
     return t;
   }
   case toml::node_type::array: {
