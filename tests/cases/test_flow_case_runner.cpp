@@ -140,6 +140,54 @@ TEST(FlowCaseRunner, TaylorGreenWallsMatchesTheLibrarySolver) {
   EXPECT_LT(lib.pressure, 1e-3);
 }
 
+// The CFL-adaptive step (time.dt = 0, the runner's default) against a reference solution.
+// On the uniform periodic grid the discrete Taylor–Green mode is an exact solution of the
+// semi-discrete equations: the central convective term of the mode is a discrete gradient
+// that the projection removes, and its discrete Laplacian is λ = −2 · 2(1 − cos h)/h² times
+// itself (LesViscousTerm.TaylorGreenIsDiscreteLaplacian). So its kinetic energy decays as
+// exp(2 λ ν t) exactly in space, and the difference of history.csv's kinetic energy from
+// that decay is the time integration's error alone. (Against the continuous solution the
+// runner's error is the spatial one: summary.csv's 2.3e-5 does not move with dt.) The
+// reference starts from the first row, after step 1, so it also needs no knowledge of
+// how the energy is summed. AB2 with its forward-Euler start is second order globally;
+// halving time.cfl halves every step of the adaptive sequence (the steps follow the
+// slowly decaying speed), so the error must fall by 4: order within 1.8-2.2 as for the
+// fixed-step tests (tests/les). Measured: 4.4e-8 at cfl 0.5 (steps up to 0.043 s),
+// 1.1e-8 at 0.25, order 2.03.
+TEST(FlowCaseRunner, CflAdaptiveTaylorGreenAgainstTheSemiDiscreteSolution) {
+  const double nu = 0.01, h = 2 * M_PI / 32, lambda = -2 * (2 * (1 - std::cos(h)) / (h * h));
+  double largest_step = 0.0;
+  auto energy_error = [&](const std::string& name, const std::string& time_keys) {
+    const std::string dir = out_dir + "/tg_" + name;
+    EXPECT_EQ(run_case("tg_" + name, std::string(CROSSWIND_CASES_DIR) + "/taylor_green_periodic.toml --quiet --out \"" +
+                                         dir + "\" " + time_keys),
+              0);
+    const auto history = io::CsvTable::read(dir + "/history.csv");
+    const auto& t = history.column("t");
+    const auto& ke = history.column("kinetic_energy");
+    const auto& dt = history.column("dt");
+    EXPECT_NEAR(t.back(), 1.0, 1e-12);
+    largest_step = *std::max_element(dt.begin(), dt.end());
+    const double error = ke.back() - ke.front() * std::exp(2 * lambda * nu * (t.back() - t.front()));
+    std::printf("[case] TG periodic, %s: %zu steps of %.5f-%.5f s; kinetic energy %.10f, error against the "
+                "semi-discrete solution %.4e\n",
+                time_keys.c_str(), t.size(), *std::min_element(dt.begin(), dt.end()), largest_step, ke.back(), error);
+    return error;
+  };
+  const double coarse = energy_error("cfl_0.5", "--set time.dt=0.0 --set time.cfl=0.5");
+  const double coarse_step = largest_step;
+  const double fine = energy_error("cfl_0.25", "--set time.dt=0.0 --set time.cfl=0.25");
+  const double order = std::log2(std::abs(coarse / fine));
+  crosswind::test::report("case_runner_tg_cfl_energy_error", coarse);
+  crosswind::test::report("case_runner_tg_cfl_order", order);
+  EXPECT_GE(order, 1.8);
+  EXPECT_LE(order, 2.2);
+  // And no larger than a fixed step as long as the adaptive run's longest, with 10 % for
+  // the fixed run's different start (its first, forward-Euler step is longer).
+  const double fixed = energy_error("fixed", "--set time.dt=" + std::to_string(coarse_step));
+  EXPECT_LE(std::abs(coarse), 1.1 * std::abs(fixed));
+}
+
 TEST(FlowCaseRunner, RerunFromCaseTomlReproducesHistory) {
   const std::string first = out_dir + "/rerun_first", second = out_dir + "/rerun_second";
   ASSERT_EQ(run_case("rerun_first", std::string(CROSSWIND_CASES_DIR) + "/taylor_green_periodic.toml --quiet --out \"" + first +

@@ -8,10 +8,29 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <crosswind/flow/convection.hpp>
 #include <crosswind/grid/halo_exchange.hpp>
 #include <crosswind/grid/staggered_fields.hpp>
 
 namespace crosswind::test::flow {
+
+/// The paper's blend and the zoned scheme, as the convection tests take them.
+using Paper = crosswind::flow::convection::Blended<crosswind::flow::convection::Central2, crosswind::flow::convection::Upwind1>;
+using PaperZoned = crosswind::flow::convection::Zoned<crosswind::flow::convection::KawamuraKuwahara3, Paper>;
+
+template <class S>
+S make_scheme() {
+  return S{};
+}
+template <>
+inline PaperZoned make_scheme<PaperZoned>() {
+  // A box inside the periodic domain, so both members are exercised. (A region must not
+  // cross a periodic seam: a face and its periodic image have coordinates one period apart.)
+  crosswind::flow::convection::Box box;
+  box.lo[0] = 1.0, box.hi[0] = 3.5;
+  box.lo[1] = box.lo[2] = -10.0, box.hi[1] = box.hi[2] = 10.0;
+  return PaperZoned(box);
+}
 
 using Grid = crosswind::grid::RectilinearGrid<>;
 using FieldView = crosswind::grid::Field<double, Grid::memory_space>;
@@ -60,9 +79,13 @@ void upload_with_ghosts(const Grid& grid, const Velocity& vel, const Host& hu, c
   exec.fence();
 }
 
-/// u = curl A on the staggered grid, with A on the cell edges: exactly (to round-off)
-/// divergence-free in every cell, on any rectilinear grid. Interior points set, ghosts by halo.
-inline Velocity divergence_free_field(const Grid& grid) {
+/// u = curl A on the staggered grid, with A(x, y, z) a vector potential sampled on the cell
+/// edges: exactly (to round-off) divergence-free in every cell, on any rectilinear grid
+/// periodic along every axis. Interior points set, ghosts by halo. Along each axis node n is
+/// node 0 one period on, so the edge values at node n are taken from node 0 (the potential
+/// need not be periodic in the grid's own period), and face n is face 0's image.
+template <class Potential>
+Velocity curl_field(const Grid& grid, const Potential& potential_at) {
   Velocity vel = make_velocity(grid);
   const HostMetrics m(grid);
   const int g = grid.ghosts(), nx = grid.cells(0), ny = grid.cells(1), nz = grid.cells(2);
@@ -72,25 +95,24 @@ inline Velocity divergence_free_field(const Grid& grid) {
   auto N = [&](int d, int i) { return m.nodes[d](i + g); };
   auto X = [&](int d, int i) { return m.centres[d](i + g); };
   auto W = [&](int d, int i) { return m.widths[d](i + g); };
-  auto A1 = [&](int i, int j, int k) { return potential(X(0, i), N(1, j), N(2, k))[0]; };
-  auto A2 = [&](int i, int j, int k) { return potential(N(0, i), X(1, j), N(2, k))[1]; };
-  auto A3 = [&](int i, int j, int k) { return potential(N(0, i), N(1, j), X(2, k))[2]; };
-  for (int k = 0; k <= nz; ++k)
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i) {
-        if (j < ny && k < nz)
-          hu(i + g, j + g, k + g) =
-              (A3(i, j + 1, k) - A3(i, j, k)) / W(1, j) - (A2(i, j, k + 1) - A2(i, j, k)) / W(2, k);
-        if (i < nx && k < nz)
-          hv(i + g, j + g, k + g) =
-              (A1(i, j, k + 1) - A1(i, j, k)) / W(2, k) - (A3(i + 1, j, k) - A3(i, j, k)) / W(0, i);
-        if (i < nx && j < ny)
-          hw(i + g, j + g, k + g) =
-              (A2(i + 1, j, k) - A2(i, j, k)) / W(0, i) - (A1(i, j + 1, k) - A1(i, j, k)) / W(1, j);
+  auto A1 = [&](int i, int j, int k) { return potential_at(X(0, i), N(1, j), N(2, k))[0]; };
+  auto A2 = [&](int i, int j, int k) { return potential_at(N(0, i), X(1, j), N(2, k))[1]; };
+  auto A3 = [&](int i, int j, int k) { return potential_at(N(0, i), N(1, j), X(2, k))[2]; };
+  auto node = [&](int d, int i) { return i == grid.cells(d) ? 0 : i; };
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int i1 = node(0, i + 1), j1 = node(1, j + 1), k1 = node(2, k + 1);
+        hu(i + g, j + g, k + g) = (A3(i, j1, k) - A3(i, j, k)) / W(1, j) - (A2(i, j, k1) - A2(i, j, k)) / W(2, k);
+        hv(i + g, j + g, k + g) = (A1(i, j, k1) - A1(i, j, k)) / W(2, k) - (A3(i1, j, k) - A3(i, j, k)) / W(0, i);
+        hw(i + g, j + g, k + g) = (A2(i1, j, k) - A2(i, j, k)) / W(0, i) - (A1(i, j1, k) - A1(i, j, k)) / W(1, j);
       }
   upload_with_ghosts(grid, vel, hu, hv, hw);
   return vel;
 }
+
+/// The curl of potential() above.
+inline Velocity divergence_free_field(const Grid& grid) { return curl_field(grid, potential); }
 
 /// Fills the interior points of each component from point values f_c(x, y, z), ghosts by halo.
 inline Velocity sampled_field(const Grid& grid, const std::function<std::array<double, 3>(double, double, double)>& f) {

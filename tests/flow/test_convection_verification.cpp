@@ -1,6 +1,7 @@
 // Verification of the convective term: momentum conservation for every scheme (typed over
 // the family), kinetic-energy conservation of Central2 and dissipation of Upwind1, and the
 // order of convergence to the analytic (u·∇)u under refinement.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -17,23 +18,6 @@ using namespace crosswind::test::flow;
 using crosswind::grid::Axis;
 
 namespace {
-
-using Paper = Blended<Central2, Upwind1>;
-using PaperZoned = Zoned<KawamuraKuwahara3, Paper>;
-
-template <class S>
-S make_scheme() {
-  return S{};
-}
-template <>
-PaperZoned make_scheme<PaperZoned>() {
-  // A box inside the periodic domain, so both members are exercised. (A region must not
-  // cross a periodic seam: a face and its periodic image have coordinates one period apart.)
-  Box box;
-  box.lo[0] = 1.0, box.hi[0] = 3.5;
-  box.lo[1] = box.lo[2] = -10.0, box.hi[1] = box.hi[2] = 10.0;
-  return PaperZoned(box);
-}
 
 Grid periodic_grid(int n, bool stretched, int nz = -1) {
   auto axis = [&](int cells) {
@@ -117,11 +101,31 @@ TEST(ConvectionEnergy, Central2ConservesKineticEnergyOnAUniformGrid) {
   const double rel = b.energy / b.energy_scale;
   crosswind::test::report("central2_uniform_energy_relative", rel);
   EXPECT_LT(std::abs(rel), 1e-13);
-  // On the stretched grid the balance has a residual (reported, not a property).
+  // On the stretched grid the balance has a residual, bounded. Σ u_c C_c vol is the sum over
+  // the faces of area·A·q_f·(q_lo − q_hi); with q_f = ½(q_lo + q_hi) + (t − ½)(q_hi − q_lo)
+  // (Central2, t the interpolation weight) and staggered volumes free of divergence that is
+  // −Σ (t − ½) area A (q_hi − q_lo)², over the transverse faces only (t = ½ on the others),
+  // while Upwind1's is ½ Σ area |A| (q_hi − q_lo)² over all faces. Hence
+  // |E_central2| <= 2 τ E_upwind1, τ = max |t − ½| = max |Δ_s − Δ_{s+1}| / (2 (Δ_s + Δ_{s+1}))
+  // over neighbouring cells, the periodic pair included. (The staggered divergence term
+  // ½ Σ q² (net advecting flux) that both would carry otherwise is checked to vanish in
+  // test_convection_stretched.cpp.)
   const Grid sgrid = periodic_grid(16, true);
   const Velocity svel = divergence_free_field(sgrid);
   const Balance sb = balance(sgrid, svel, convect(sgrid, svel, Central2{}));
+  const Balance sup = balance(sgrid, svel, convect(sgrid, svel, Upwind1{}));
+  double tau = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const Axis& a = sgrid.axis(d);
+    for (int s = 0; s < a.cells(); ++s) {
+      const double lo = a.width(s), hi = a.width((s + 1) % a.cells());
+      tau = std::max(tau, std::abs(lo - hi) / (2.0 * (lo + hi)));
+    }
+  }
   crosswind::test::report("central2_stretched_energy_relative", sb.energy / sb.energy_scale);
+  crosswind::test::report("central2_stretched_energy_over_bound", sb.energy / (2.0 * tau * sup.energy));
+  EXPECT_GT(sup.energy, 0.0);
+  EXPECT_LE(std::abs(sb.energy), 2.0 * tau * sup.energy + 1e-13 * sb.energy_scale);
 }
 
 TEST(ConvectionEnergy, Upwind1AndKawamuraKuwaharaDissipate) {

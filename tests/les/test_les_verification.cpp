@@ -128,6 +128,23 @@ double run(Solver& s, double dt, double t_end, double tol, double u_over_h) {
   return worst;
 }
 
+// Four solutions on the same grid, each step sequence half the previous one: the order is
+// log2(|u_4h - u_2h| / |u_2h - u_h|), once for the three largest and once for the three
+// smallest steps (the spatial error cancels in the differences); both must be 2 ± 0.2.
+void expect_second_order_in_time(const Grid& grid, const std::vector<HostVelocity>& sol, const std::string& name) {
+  const double d1 = rms_difference(grid, sol[0], sol[1]), d2 = rms_difference(grid, sol[1], sol[2]),
+               d3 = rms_difference(grid, sol[2], sol[3]);
+  const double o1 = std::log2(d1 / d2), o2 = std::log2(d2 / d3);
+  std::printf("[les] %s: successive differences %.4e, %.4e, %.4e; orders %.3f, %.3f\n", name.c_str(), d1, d2, d3, o1,
+              o2);
+  crosswind::test::report(name + "_order_1", o1);
+  crosswind::test::report(name + "_order_2", o2);
+  EXPECT_GE(o1, 1.8);
+  EXPECT_LE(o1, 2.2);
+  EXPECT_GE(o2, 1.8);
+  EXPECT_LE(o2, 2.2);
+}
+
 } // namespace
 
 // Constant viscosity on a divergence-free field: the viscous term is nu times the
@@ -290,18 +307,34 @@ TEST(LesVerification, TemporalOrderAB2) {
   };
   std::vector<HostVelocity> sol;
   for (double dt : {0.04, 0.02, 0.01, 0.005}) sol.push_back(solve(dt));
-  const double d1 = rms_difference(grid, sol[0], sol[1]), d2 = rms_difference(grid, sol[1], sol[2]),
-               d3 = rms_difference(grid, sol[2], sol[3]);
-  const double o1 = std::log2(d1 / d2), o2 = std::log2(d2 / d3);
-  std::printf("[les] AB2 successive differences |u(0.04)-u(0.02)| %.4e, |u(0.02)-u(0.01)| %.4e, "
-              "|u(0.01)-u(0.005)| %.4e; orders %.3f, %.3f (%.2f s)\n",
-              d1, d2, d3, o1, o2, seconds_since(t0));
-  crosswind::test::report("les_ab2_order_1", o1);
-  crosswind::test::report("les_ab2_order_2", o2);
-  EXPECT_GE(o1, 1.8);
-  EXPECT_LE(o1, 2.2);
-  EXPECT_GE(o2, 1.8);
-  EXPECT_LE(o2, 2.2);
+  expect_second_order_in_time(grid, sol, "les_ab2");
+  std::printf("[les] AB2 on dt = 0.04, 0.02, 0.01, 0.005 (%.2f s)\n", seconds_since(t0));
+}
+
+// Variable-step AB2: R^{n+1} weights 1 + r and r with r = dt_n / (2 dt_{n-1}). The steps
+// alternate h and 1.5 h (a ratio of 1.5 both ways, as a CFL-adaptive step never changes
+// that fast), from h = 0.04 to 0.005 over the same t = 0.2; every step of the sequence is
+// halved together, so the ratios stay the same and the scheme's global error is O(h²).
+// With the weights of a fixed step (r = 1/2) the error on such a sequence is O(h): the
+// order would read about 1. Bounds as for the fixed step, 1.8-2.2.
+TEST(LesVerification, TemporalOrderAB2OnVariableSteps) {
+  const int n = 32;
+  const double nu = 0.01, t_end = 0.2, tol = 1e-12, u_over_h = 1.5 / (two_pi / n);
+  const Grid grid = test::tg::periodic_box(n);
+  auto solve = [&](int pairs) {
+    Solver s(grid, params(nu, tol));
+    set_multimode(s, n);
+    const double h = t_end / (2.5 * pairs);
+    for (int k = 0; k < 2 * pairs; ++k) {
+      const auto st = s.step(k % 2 == 0 ? h : 1.5 * h);
+      check_divergence(st, tol, u_over_h, k);
+    }
+    EXPECT_NEAR(s.time(), t_end, 1e-12);
+    return host_velocity(s);
+  };
+  std::vector<HostVelocity> sol;
+  for (int pairs : {2, 4, 8, 16}) sol.push_back(solve(pairs));
+  expect_second_order_in_time(grid, sol, "les_ab2_variable");
 }
 
 // Kinetic energy of Taylor–Green decays as exp(-4 nu t); the measured rate

@@ -36,6 +36,41 @@ TEST(PaperSteering, EndStopsHoldTheWheelsAndTheColumn) {
   EXPECT_LT(s.wheel_acceleration(A, 0.0, 0.0, p.lock, 0.0), 0.0);
 }
 
+// A scalar reference of eqs 9-10 on and off the stop, written out here: the unclamped
+// angle n A + T/K_st decides; on the stop the column's twist is K_st (n A ∓ lock), off it
+// −T. The δ handed in is the vehicle solve's, within round-off of the lock on either side
+// (issue 21's stop bug decided from it and took the off-stop branch half the time).
+TEST(PaperSteering, Eq9OnAndOffTheStopAgainstAScalarReference) {
+  const PaperSteering s;
+  const auto& p = s.params();
+  const double n = p.ratio_inverse, K = p.stiffness, lock = p.lock;
+  const auto reference = [&](double A, double dA, double Fd, double T) {
+    const double unclamped = n * A + T / K;
+    const double twist = unclamped > lock ? K * (n * A - lock) : (unclamped < -lock ? K * (n * A + lock) : -T);
+    return (Fd * p.wheel_radius / n - twist - n * p.damping * dA) / (n * p.inertia);
+  };
+  const double below = std::nextafter(lock, 0.0), above = std::nextafter(lock, 1.0);
+  struct Case {
+    double A, dA, Fd, T;
+  };
+  // Off the stop; just past it; far past it (the driver winding the column); the other stop.
+  for (const Case c : {Case{2.0, 0.3, 10.0, -200.0}, Case{(lock + 1e-6) / n, 0.0, 300.0, 0.0},
+                       Case{33.3, 0.1, 5000.0, 690.0}, Case{-40.0, -0.2, -800.0, -500.0}}) {
+    const double delta = s.wheel_angle(c.A, c.T);
+    const double expected = reference(c.A, c.dA, c.Fd, c.T);
+    EXPECT_DOUBLE_EQ(s.wheel_acceleration(c.A, c.dA, c.Fd, delta, c.T), expected) << "A = " << c.A;
+    if (std::abs(delta) == lock) {  // δ one ulp either side of the lock must not change the answer
+      const double sign = delta > 0 ? 1.0 : -1.0;
+      EXPECT_DOUBLE_EQ(s.wheel_acceleration(c.A, c.dA, c.Fd, sign * below, c.T), expected) << "A = " << c.A;
+      EXPECT_DOUBLE_EQ(s.wheel_acceleration(c.A, c.dA, c.Fd, sign * above, c.T), expected) << "A = " << c.A;
+    }
+  }
+  // The column torque is continuous where the unclamped angle crosses the lock.
+  const double T = 300.0, A_edge = (lock - T / K) / n;
+  EXPECT_NEAR(s.wheel_acceleration(A_edge * (1 + 1e-12), 0.0, 0.0, lock, T),
+              s.wheel_acceleration(A_edge * (1 - 1e-12), 0.0, 0.0, lock, T), 1e-6);
+}
+
 TEST(PaperSteering, RejectsNonPositiveStiffness) {
   crosswind::vehicle::steering::PaperSteeringParams p;
   p.stiffness = 0.0;

@@ -50,11 +50,23 @@ public:
 
   /// Eq 9 solved for d²A/dt², at the front-wheel angle δ of wheel_angle() and the front
   /// aligning torque T there. Off the stops the column's twist is −T exactly (eq 10), which
-  /// keeps the solve's round-off in δ from being multiplied by K_st.
-  double wheel_acceleration(double A, double dA, double Fd, double delta, double front_torque) const {
+  /// keeps the solve's round-off in δ from being multiplied by K_st. On a stop it is
+  /// K_st (n A ∓ lock), the stop's own angle, not δ.
+  ///
+  /// Whether the wheels rest on a stop is decided from the unclamped angle n A + T/K_st,
+  /// not from δ: the vehicle's implicit solve returns δ within round-off of the lock, on
+  /// either side of it, and a test on δ would pick the off-stop branch for about half the
+  /// RK4 stages of a truck on its stop (there −T differs from the twist by kilonewton
+  /// metres; this was the stop bug of issue 21). The two branches meet where the unclamped
+  /// angle equals the lock, so the column torque is continuous across the decision.
+  double wheel_acceleration(double A, double dA, double Fd, [[maybe_unused]] double delta, double front_torque) const {
     const double n = p_.ratio_inverse;
-    const bool on_stop = delta >= p_.lock || delta <= -p_.lock;
-    const double column = on_stop ? p_.stiffness * (n * A - delta) : -front_torque;
+    const double unclamped = n * A + front_torque / p_.stiffness;
+    double column = -front_torque;
+    if (unclamped > p_.lock)
+      column = p_.stiffness * (n * A - p_.lock);
+    else if (unclamped < -p_.lock)
+      column = p_.stiffness * (n * A + p_.lock);
     return (Fd * p_.wheel_radius / n - column - n * p_.damping * dA) / (n * p_.inertia);
   }
 
