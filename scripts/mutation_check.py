@@ -20,8 +20,9 @@ or is interrupted with Ctrl-C; a SIGKILL would leave it mutated (`git diff` show
 Edit nothing under include/ while it runs. --skip-baseline skips the unmutated run of the
 tests (when the suite has just passed).
 
-Not part of CI (about an hour on two cores): run it before resolving an issue that changes
-physics, and put its table in the closing note. The table goes to stdout and to
+Not part of CI (about 15 minutes in place on two cores, plus the first build of a scratch
+copy): run it before resolving an issue that changes physics, and put its table in the
+closing note. The table goes to stdout and to
 <scratch>/mutation_report.md.
 """
 import argparse

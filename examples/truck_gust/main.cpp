@@ -206,6 +206,14 @@ RunSummary run_variant(const TruckGustCase& k, const std::array<Tire, 3>& tires,
     csv.row(row);
     summary.add(t, s.Y, s.psi, e.aero.Fw, e.aero.Mw);
     if (summary.driver_start < 0.0 && Fd != 0.0) summary.driver_start = t;
+    // On the stop the solve returns δ within its tolerance (1e-13 rad) of the lock.
+    const double lock = v.steering().params().lock;
+    const int side = e.delta >= lock - 1e-9 ? 1 : (e.delta <= -lock + 1e-9 ? -1 : 0);
+    if (side != 0 && summary.stop_reached < 0.0)
+      cw::log::warning("{}: the front wheels reached the steering stop (steering.lock = {} rad) at t = {:.2f} s, the "
+                       "rim force then {:.0f} N; summary.md counts the arrivals (docs/theory.md, \"End stops\")",
+                       csv_path, lock, t, Fd);
+    summary.add_steering(t, side, Fd, s.U);
     // A truck turned across its path is outside what the tire data and the aerodynamic
     // coefficients describe: record the event and end this variant there.
     if (std::abs(s.psi) > 0.5 * cw::math::pi || s.U <= 0.0) {
@@ -367,17 +375,20 @@ int main(int argc, char** argv) {
     std::string md = "# truck_gust summary\n\n";
     md += fmt::format("Case: {}; tire model `{}`, driver `{}`. Angles in degrees.\n\n", record.sources, k.tire_model,
                       k.driver_model);
-    md += "| variant | max abs Y [m] | max psi [deg] | min psi [deg] | peak Fw [N] | peak Mw [N m] | trough Mw [N m] | driver starts [s] | spun out [s] |\n";
-    md += "|---|---|---|---|---|---|---|---|---|\n";
+    md += "| variant | max abs Y [m] | max psi [deg] | min psi [deg] | peak Fw [N] | peak Mw [N m] | trough Mw [N m] | driver starts [s] | spun out [s] | on the steering stop [s] | peak rim force [N] | U at the end [m/s] |\n";
+    md += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     const double deg = 180.0 / cw::math::pi;
     std::map<std::string, RunSummary> done;
     int failed = 0;
     auto summary_row = [&](const std::string& variant, const RunSummary& s) {
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", variant, fmt_extreme(s.max_abs_Y, ""),
-                        fmt_extreme(s.max_psi, "", deg), fmt_extreme(s.min_psi, "", deg), fmt_extreme(s.peak_Fw, ""),
-                        fmt_extreme(s.peak_Mw, ""), fmt_extreme(s.trough_Mw, ""),
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} |\n", variant,
+                        fmt_extreme(s.max_abs_Y, ""), fmt_extreme(s.max_psi, "", deg), fmt_extreme(s.min_psi, "", deg),
+                        fmt_extreme(s.peak_Fw, ""), fmt_extreme(s.peak_Mw, ""), fmt_extreme(s.trough_Mw, ""),
                         s.driver_start < 0.0 ? std::string("never") : fmt::format("{:.2f}", s.driver_start),
-                        s.spin_out < 0.0 ? std::string("no") : fmt::format("{:.2f}", s.spin_out));
+                        s.spin_out < 0.0 ? std::string("no") : fmt::format("{:.2f}", s.spin_out),
+                        s.stop_reached < 0.0 ? std::string("never")
+                                             : fmt::format("from {:.2f}, {} arrivals", s.stop_reached, s.stop_arrivals),
+                        fmt_extreme(s.peak_rim_force, ""), s.last_U);
     };
     for (const auto& variant : o.variants) {
       const std::string csv = o.out + "/" + variant + ".csv";

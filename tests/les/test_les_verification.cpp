@@ -178,6 +178,81 @@ TEST(LesViscousTerm, TaylorGreenIsDiscreteLaplacian) {
   EXPECT_LT(worst_w, 1e-14);
 }
 
+// The viscous term with a variable eddy viscosity against the stress divergence written out
+// here on the host (issue 24's mutation check: an edge viscosity of twice the four cells'
+// mean passed every test, conservation included): for u on its x-face,
+//   D_u = Δ_x(2 ν_c ∂_x u) + Δ_y(ν_e (∂_y u + ∂_x v)) + Δ_z(ν_e (∂_z u + ∂_x w)),
+// ν_c = ν + ν_t of the cell, ν_e = ν + the mean ν_t of the four cells around the edge
+// (diffusion.hpp); likewise for v. Round-off: 1e-12 of the term's largest value.
+TEST(LesViscousTerm, VariableViscosityAgainstTheStressFormula) {
+  const int n = 16;
+  const Grid grid = test::tg::periodic_box(n);
+  Solver s(grid, params(0.01));
+  set_multimode(s, n);
+  auto nu_t = grid::make_field<grid::Cell>(grid, "test::nu_t");
+  {
+    auto h = Kokkos::create_mirror_view(nu_t);
+    for (int k = 0; k < static_cast<int>(h.extent(2)); ++k)
+      for (int j = 0; j < static_cast<int>(h.extent(1)); ++j)
+        for (int i = 0; i < static_cast<int>(h.extent(0)); ++i)
+          h(i, j, k) = 0.05 * (1.5 + std::sin(0.7 * i + 1.3 * j + 0.4 * k) * std::cos(0.3 * i * j + k));
+    Kokkos::deep_copy(nu_t, h);
+    grid::LocalHalo<> halo(grid);
+    halo.exchange<grid::Cell>(Kokkos::DefaultExecutionSpace(), nu_t);
+  }
+  const double nu = 0.01;
+  auto Du = grid::make_field<grid::FaceX>(grid, "test::Du"), Dv = grid::make_field<grid::FaceY>(grid, "test::Dv"),
+       Dw = grid::make_field<grid::FaceZ>(grid, "test::Dw");
+  flow::viscous_term(Kokkos::DefaultExecutionSpace(), grid, nu, nu_t, s.fields().u, s.fields().v, s.fields().w, Du, Dv,
+                     Dw);
+  Kokkos::fence();
+  const auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.fields().u);
+  const auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.fields().v);
+  const auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.fields().w);
+  const auto nt = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), nu_t);
+  const auto du = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Du);
+  const auto dv = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Dv);
+  const double hx = grid.axis(0).width(0), hy = grid.axis(1).width(0), hz = grid.axis(2).width(0);
+  // Edge viscosity between the cells (i-1 or i along a) x (j-1 or j along b).
+  auto edge = [&](int i, int j, int k, int a, int b) {
+    int I[3] = {i, j, k};
+    double sum = 0.0;
+    for (int m = -1; m <= 0; ++m)
+      for (int l = -1; l <= 0; ++l) {
+        int J[3] = {I[0], I[1], I[2]};
+        J[a] += m;
+        J[b] += l;
+        sum += nt(J[0], J[1], J[2]);
+      }
+    return nu + 0.25 * sum;
+  };
+  const int g = grid.ghosts();
+  double worst_u = 0.0, worst_v = 0.0, scale = 0.0;
+  for (int k = g; k < g + grid.cells(2); ++k)
+    for (int j = g; j < g + grid.cells(1); ++j)
+      for (int i = g; i < g + grid.cells(0); ++i) {
+        // u on x-face i: stresses at cells i-1, i (xx), xy-edges at y-nodes j, j+1, xz-edges at z-nodes k, k+1.
+        auto txx = [&](int c) { return 2 * (nu + nt(c, j, k)) * (u(c + 1, j, k) - u(c, j, k)) / hx; };
+        auto txy = [&](int e) { return edge(i, e, k, 0, 1) * ((u(i, e, k) - u(i, e - 1, k)) / hy + (v(i, e, k) - v(i - 1, e, k)) / hx); };
+        auto txz = [&](int e) { return edge(i, j, e, 0, 2) * ((u(i, j, e) - u(i, j, e - 1)) / hz + (w(i, j, e) - w(i - 1, j, e)) / hx); };
+        const double ref_u = (txx(i) - txx(i - 1)) / hx + (txy(j + 1) - txy(j)) / hy + (txz(k + 1) - txz(k)) / hz;
+        // v on y-face j: the same with x and y exchanged.
+        auto tyy = [&](int c) { return 2 * (nu + nt(i, c, k)) * (v(i, c + 1, k) - v(i, c, k)) / hy; };
+        auto tyx = [&](int e) { return edge(e, j, k, 0, 1) * ((v(e, j, k) - v(e - 1, j, k)) / hx + (u(e, j, k) - u(e, j - 1, k)) / hy); };
+        auto tyz = [&](int e) { return edge(i, j, e, 1, 2) * ((v(i, j, e) - v(i, j, e - 1)) / hz + (w(i, j, e) - w(i, j - 1, e)) / hy); };
+        const double ref_v = (tyy(j) - tyy(j - 1)) / hy + (tyx(i + 1) - tyx(i)) / hx + (tyz(k + 1) - tyz(k)) / hz;
+        worst_u = std::max(worst_u, std::abs(du(i, j, k) - ref_u));
+        worst_v = std::max(worst_v, std::abs(dv(i, j, k) - ref_v));
+        scale = std::max({scale, std::abs(ref_u), std::abs(ref_v)});
+      }
+  std::printf("[les] viscous term with variable nu_t against the stress formula: max error u %.3e, v %.3e of %.3e\n",
+              worst_u, worst_v, scale);
+  crosswind::test::report("les_viscous_variable_nu_t_error", std::max(worst_u, worst_v) / scale);
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LE(worst_u, 1e-12 * scale);
+  EXPECT_LE(worst_v, 1e-12 * scale);
+}
+
 // With a variable eddy viscosity every stress is computed identically from both sides of
 // its face, so the volume integral of each viscous term telescopes to zero (momentum
 // conservation) on a periodic box.

@@ -19,6 +19,11 @@ struct RunSummary {
   Extreme max_abs_Y, max_psi, min_psi, peak_Fw, peak_Mw, trough_Mw;
   double driver_start = -1.0; ///< time the driver first acted [s]; < 0 if it never did
   double spin_out = -1.0;     ///< time the run stopped because the truck spun out [s]; < 0 if it did not
+  double stop_reached = -1.0; ///< first sample with the front wheels on a steering stop [s]; < 0 if never
+  int stop_arrivals = 0;      ///< samples at which the wheels came onto a stop (from off it or from the other one)
+  int stop_side = 0;          ///< the stop the wheels rest on at the last sample: +1 left, −1 right, 0 none
+  Extreme peak_rim_force;     ///< largest abs(F_d) [N]
+  double last_U = 0.0;        ///< longitudinal speed at the last sample [m/s]
 
   void add(double t, double Y, double psi, double Fw, double Mw) {
     keep_if(max_abs_Y, t, std::abs(Y), std::abs(Y) > max_abs_Y.value);
@@ -27,6 +32,20 @@ struct RunSummary {
     keep_if(peak_Fw, t, Fw, std::abs(Fw) > std::abs(peak_Fw.value));
     keep_if(peak_Mw, t, Mw, Mw > peak_Mw.value);
     keep_if(trough_Mw, t, Mw, Mw < trough_Mw.value);
+  }
+
+  /// The steering side of a sample: which stop the front wheels rest on (side as above),
+  /// the rim force F_d [N] and the speed U [m/s]. A truck on its stop or a driver pushing
+  /// the rim with kilonewtons is outside what a driver model should produce: summary.md
+  /// shows both (issue 21).
+  void add_steering(double t, int side, double Fd, double U) {
+    if (side != 0 && side != stop_side) {
+      if (stop_reached < 0.0) stop_reached = t;
+      ++stop_arrivals;
+    }
+    stop_side = side;
+    keep_if(peak_rim_force, t, std::abs(Fd), std::abs(Fd) > peak_rim_force.value);
+    last_U = U;
   }
 
 private:
