@@ -145,6 +145,20 @@ void expect_second_order_in_time(const Grid& grid, const std::vector<HostVelocit
   EXPECT_LE(o2, 2.2);
 }
 
+// A positive, irregular eddy viscosity in every cell (ghosts by the periodic halo).
+grid::Field<double, Grid::memory_space> variable_eddy_viscosity(const Grid& grid) {
+  auto nu_t = grid::make_field<grid::Cell>(grid, "test::nu_t");
+  auto h = Kokkos::create_mirror_view(nu_t);
+  for (int k = 0; k < static_cast<int>(h.extent(2)); ++k)
+    for (int j = 0; j < static_cast<int>(h.extent(1)); ++j)
+      for (int i = 0; i < static_cast<int>(h.extent(0)); ++i)
+        h(i, j, k) = 0.05 * (1.5 + std::sin(0.7 * i + 1.3 * j + 0.4 * k) * std::cos(0.3 * i * j + k));
+  Kokkos::deep_copy(nu_t, h);
+  grid::LocalHalo<> halo(grid);
+  halo.exchange<grid::Cell>(Kokkos::DefaultExecutionSpace(), nu_t);
+  return nu_t;
+}
+
 } // namespace
 
 // Constant viscosity on a divergence-free field: the viscous term is nu times the
@@ -189,17 +203,7 @@ TEST(LesViscousTerm, VariableViscosityAgainstTheStressFormula) {
   const Grid grid = test::tg::periodic_box(n);
   Solver s(grid, params(0.01));
   set_multimode(s, n);
-  auto nu_t = grid::make_field<grid::Cell>(grid, "test::nu_t");
-  {
-    auto h = Kokkos::create_mirror_view(nu_t);
-    for (int k = 0; k < static_cast<int>(h.extent(2)); ++k)
-      for (int j = 0; j < static_cast<int>(h.extent(1)); ++j)
-        for (int i = 0; i < static_cast<int>(h.extent(0)); ++i)
-          h(i, j, k) = 0.05 * (1.5 + std::sin(0.7 * i + 1.3 * j + 0.4 * k) * std::cos(0.3 * i * j + k));
-    Kokkos::deep_copy(nu_t, h);
-    grid::LocalHalo<> halo(grid);
-    halo.exchange<grid::Cell>(Kokkos::DefaultExecutionSpace(), nu_t);
-  }
+  const auto nu_t = variable_eddy_viscosity(grid);
   const double nu = 0.01;
   auto Du = grid::make_field<grid::FaceX>(grid, "test::Du"), Dv = grid::make_field<grid::FaceY>(grid, "test::Dv"),
        Dw = grid::make_field<grid::FaceZ>(grid, "test::Dw");
@@ -261,17 +265,7 @@ TEST(LesViscousTerm, VariableViscosityConservesMomentum) {
   const Grid grid = test::tg::periodic_box(n);
   Solver s(grid, params(0.01));
   set_multimode(s, n);
-  auto nu_t = grid::make_field<grid::Cell>(grid, "test::nu_t");
-  {
-    auto h = Kokkos::create_mirror_view(nu_t);
-    for (int k = 0; k < static_cast<int>(h.extent(2)); ++k)
-      for (int j = 0; j < static_cast<int>(h.extent(1)); ++j)
-        for (int i = 0; i < static_cast<int>(h.extent(0)); ++i)
-          h(i, j, k) = 0.05 * (1.5 + std::sin(0.7 * i + 1.3 * j + 0.4 * k) * std::cos(0.3 * i * j + k));
-    Kokkos::deep_copy(nu_t, h);
-    grid::LocalHalo<> halo(grid);
-    halo.exchange<grid::Cell>(Kokkos::DefaultExecutionSpace(), nu_t);
-  }
+  const auto nu_t = variable_eddy_viscosity(grid);
   auto Du = grid::make_field<grid::FaceX>(grid, "test::Du"), Dv = grid::make_field<grid::FaceY>(grid, "test::Dv"),
        Dw = grid::make_field<grid::FaceZ>(grid, "test::Dw");
   flow::viscous_term(Kokkos::DefaultExecutionSpace(), grid, 0.01, nu_t, s.fields().u, s.fields().v, s.fields().w, Du,
