@@ -30,6 +30,29 @@ TEST(DriverYoshimoto, PredictsSecondOrderDeviation) {
   EXPECT_FALSE(d.holds_wheel());
 }
 
+// driver.max_force limits the sampled force, both ways; 0 leaves eq 8 as it is.
+TEST(DriverYoshimoto, RimForceBound) {
+  YoshimotoParams p;
+  p.gain = 1000.0;
+  p.max_force = 250.0;
+  Yoshimoto bounded(p);
+  bounded.synchronize(DriverInput{0.0, 0.1, 0.2, 0.05});  // eps = 0.6: -H eps = -600 N
+  EXPECT_DOUBLE_EQ(bounded.steering_force(), -250.0);
+  Yoshimoto other_way(p);
+  other_way.synchronize(DriverInput{0.0, -0.1, -0.2, -0.05});
+  EXPECT_DOUBLE_EQ(other_way.steering_force(), 250.0);
+  p.max_force = 1000.0;  // above |H eps|: no effect
+  Yoshimoto loose(p);
+  loose.synchronize(DriverInput{0.0, 0.1, 0.2, 0.05});
+  EXPECT_DOUBLE_EQ(loose.steering_force(), -600.0);
+  p.max_force = 0.0;  // the paper's driver
+  Yoshimoto paper(p);
+  paper.synchronize(DriverInput{0.0, 0.1, 0.2, 0.05});
+  EXPECT_DOUBLE_EQ(paper.steering_force(), -600.0);
+  p.max_force = -1.0;
+  EXPECT_THROW(Yoshimoto{p}, crosswind::Error);
+}
+
 TEST(DriverYoshimoto, ZeroBeforeThresholdThenSampledEveryReactionInterval) {
   YoshimotoParams p;
   p.reaction_interval = 0.6;

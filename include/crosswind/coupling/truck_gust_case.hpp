@@ -191,6 +191,7 @@ inline std::vector<Field> fields(TruckGustCase& k) {
       {"driver.H_unit", &k.driver_H_unit, "how H is read: \"N/m\" (literal), \"N/cm\", \"N/mm\""},
       {"driver.reaction_interval", &k.driver.reaction_interval, "T_r [s] (Table 1)"},
       {"driver.threshold", &k.driver.threshold, "|eps| that wakes the driver [m]"},
+      {"driver.max_force", &k.driver.max_force, "largest rim force the driver applies [N]; 0: no bound (paper)"},
       {"tire.model", &k.tire_model, "\"magic_formula\" | \"linear\" | \"table\""},
       {"tire.pac2002_file", Path{&k.pac2002_file}, "PAC2002 TOML; empty: the embedded 315/80 R22.5 set"},
       {"tire.table_file", Path{&k.table_file}, "CSV Fz,alpha,Fy,Mz; empty: the shipped table"},

@@ -16,16 +16,22 @@ struct YoshimotoParams {
   double gain = 3.9;           ///< H [N per metre of predicted deviation] (see docs/theory.md on its unit)
   double reaction_interval = 0.6; ///< T_r [s]
   double threshold = 0.5;      ///< |ε| that first wakes the driver [m]
+  /// Largest rim force the driver applies [N]; 0: no bound (the paper's eq 8). A driver's
+  /// strength is finite: F_d = −H ε is limited to ±max_force (issue 21; the default stays
+  /// the paper's until a published figure for drivers' steering forces is chosen).
+  double max_force = 0.0;
 
   void validate() const {
     CROSSWIND_REQUIRE(preview_time >= 0.0, "driver.preview_time must be >= 0, got {} s", preview_time);
     CROSSWIND_REQUIRE(gain >= 0.0, "driver.H must be >= 0, got {}", gain);
     CROSSWIND_REQUIRE(reaction_interval > 0.0, "driver.reaction_interval must be positive, got {} s", reaction_interval);
     CROSSWIND_REQUIRE(threshold >= 0.0, "driver.threshold must be >= 0, got {} m", threshold);
+    CROSSWIND_REQUIRE(max_force >= 0.0, "driver.max_force must be >= 0 (0: no bound), got {} N", max_force);
   }
 };
 
-/// \brief ε = Y(t+τ) ≈ Y + τ dY/dt + τ²/2 d²Y/dt² (eq 8); F_d = −H ε, sampled and held.
+/// \brief ε = Y(t+τ) ≈ Y + τ dY/dt + τ²/2 d²Y/dt² (eq 8); F_d = −H ε, sampled and held,
+/// limited to ±max_force when that is set.
 ///
 /// Sign: the paper writes F_d = H ε in its own axes; in ours (Y and the rim force + left)
 /// the driver corrects the predicted deviation, so the force opposes ε. The driver wakes
@@ -53,6 +59,8 @@ public:
     const double next = activation_time_ + samples_ * p_.reaction_interval;
     if (in.t >= next - 1e-9) {
       force_ = -p_.gain * epsilon_;
+      const double bound = p_.max_force;
+      if (bound > 0.0) force_ = force_ > bound ? bound : (force_ < -bound ? -bound : force_);
       ++samples_;
     }
   }
