@@ -72,12 +72,12 @@ public:
 
   // One RK4 step. The driver samples at the step's start from the first stage's rates.
   void step(double dt) {
-    State k1 = rates(s_, t_);
+    State k1 = rates(s_);
     drive(k1);
     k1.dA = wheel_acceleration(s_, last_delta_);
-    const State k2 = rates(plus(s_, 0.5 * dt, k1), t_ + 0.5 * dt);
-    const State k3 = rates(plus(s_, 0.5 * dt, k2), t_ + 0.5 * dt);
-    const State k4 = rates(plus(s_, dt, k3), t_ + dt);
+    const State k2 = rates(plus(s_, 0.5 * dt, k1));
+    const State k3 = rates(plus(s_, 0.5 * dt, k2));
+    const State k4 = rates(plus(s_, dt, k3));
     s_.X += dt / 6 * (k1.X + 2 * k2.X + 2 * k3.X + k4.X);
     s_.Y += dt / 6 * (k1.Y + 2 * k2.Y + 2 * k3.Y + k4.Y);
     s_.psi += dt / 6 * (k1.psi + 2 * k2.psi + 2 * k3.psi + k4.psi);
@@ -91,7 +91,10 @@ public:
 
   const State& state() const { return s_; }
   // δ at the current state (a fresh solve).
-  double delta() { return (rates(s_, t_), last_delta_); }
+  double delta() {
+    rates(s_);
+    return last_delta_;
+  }
   double force() const { return force_; }
   bool reached_stop() const { return reached_stop_; }
 
@@ -128,8 +131,8 @@ private:
     return std::max(0.0, p_.tire.trail + p_.tire.trail_load_slope * d + p_.tire.trail_load_curvature * d * d);
   }
 
-  // Eqs 5-7 and 9 at state s. Sets last_delta_ and last_ay_.
-  State rates(const State& s, double /*t*/) {
+  // Eqs 5-7 and 9 at state s (the band is steady: no time). Sets last_delta_ and last_ay_.
+  State rates(const State& s) {
     const auto& tp = p_.truck;
     double Fw, Mw;
     aerodynamics(s, Fw, Mw);
